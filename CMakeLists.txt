@@ -1,0 +1,60 @@
+cmake_minimum_required(VERSION 3.20)
+project(fapgen VERSION 0.1.0 DESCRIPTION "MPEG-4 FAP streams with prosodic head movement"
+        LANGUAGES CXX)
+
+set(FAPGEN_TOP_LEVEL OFF)
+if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
+  set(FAPGEN_TOP_LEVEL ON)
+endif()
+
+option(FAPGEN_BUILD_TESTS "Build fapgen's unit and conformance tests" ${FAPGEN_TOP_LEVEL})
+option(FAPGEN_INSTALL "Generate fapgen's install rules" ${FAPGEN_TOP_LEVEL})
+set(FAPGEN_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined")
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+
+include(GNUInstallDirs)
+find_package(fmt REQUIRED)
+find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
+
+# Warnings and sanitizers apply to fapgen's own targets only.
+function(fapgen_target_defaults target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+                                           -Wno-sign-conversion)
+  if(FAPGEN_SANITIZE)
+    target_compile_options(${target} PRIVATE -fsanitize=${FAPGEN_SANITIZE}
+                                             -fno-omit-frame-pointer -fno-sanitize-recover=all)
+    target_link_options(${target} PRIVATE -fsanitize=${FAPGEN_SANITIZE})
+  endif()
+endfunction()
+
+add_subdirectory(fap)
+add_subdirectory(lib)
+add_subdirectory(cli)
+
+if(FAPGEN_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+  add_subdirectory(conformance)
+endif()
+
+if(FAPGEN_INSTALL)
+  include(CMakePackageConfigHelpers)
+  install(EXPORT fapgenTargets NAMESPACE fapgen:: FILE fapgenTargets.cmake
+          DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/fapgen)
+  configure_package_config_file(cmake/fapgenConfig.cmake.in
+                                ${PROJECT_BINARY_DIR}/fapgenConfig.cmake
+                                INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/fapgen)
+  write_basic_package_version_file(${PROJECT_BINARY_DIR}/fapgenConfigVersion.cmake
+                                   COMPATIBILITY SameMinorVersion)
+  install(FILES ${PROJECT_BINARY_DIR}/fapgenConfig.cmake
+                ${PROJECT_BINARY_DIR}/fapgenConfigVersion.cmake
+          DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/fapgen)
+  install(FILES LICENSE DESTINATION ${CMAKE_INSTALL_DOCDIR})
+endif()

@@ -1,0 +1,14 @@
+add_executable(fapgen
+  main.cpp
+  json.cpp
+  input.cpp
+  options.cpp
+  fap_commands.cpp
+  synth_commands.cpp)
+target_link_libraries(fapgen PRIVATE fapgen::fap fapgen::synth Boost::program_options)
+target_compile_definitions(fapgen PRIVATE FAPGEN_VERSION="${PROJECT_VERSION}")
+fapgen_target_defaults(fapgen)
+
+if(FAPGEN_INSTALL)
+  install(TARGETS fapgen EXPORT fapgenTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()

@@ -1,0 +1,63 @@
+// fapgen: MPEG-4 FAP streams from TTS timing, and tools to check and compare them.
+#include "command.hpp"
+
+#include <array>
+#include <exception>
+#include <fmt/format.h>
+#include <string>
+#include <vector>
+
+namespace fapgen::cli {
+namespace {
+
+constexpr std::array<Command, 7> kCommands{{
+    {"synth", "write a .fap stream from a prosodic-word annotation and its timing", run_synth},
+    {"analyze", "measure the head nods of a stream per prosodic word", run_analyze},
+    {"model", "print the head-movement model's settings with their sources", run_model},
+    {"validate", "check .fap files and report what each player would fail on", run_validate},
+    {"info", "summarise a .fap stream: header, FAPs present, value ranges", run_info},
+    {"convert", "rewrite a .fap stream in the most compatible form", run_convert},
+    {"diff", "compare two .fap streams frame by frame", run_diff},
+}};
+
+void print_help() {
+    fmt::print("Usage: fapgen COMMAND [options] [args]\n\nCommands:\n");
+    for (const Command& c : kCommands) fmt::print("  {:<10} {}\n", c.name, c.summary);
+    fmt::print("\n'fapgen COMMAND --help' describes a command's options.\n");
+}
+
+} // namespace
+
+std::span<const Command> command_table() { return kCommands; }
+
+} // namespace fapgen::cli
+
+int main(int argc, char** argv) {
+    using namespace fapgen::cli;
+    std::vector<std::string> args(argv + 1, argv + argc);
+    if (args.empty()) {
+        print_help();
+        return kExitTrouble;
+    }
+    const std::string name = args.front();
+    if (name == "--help" || name == "-h" || name == "help") {
+        print_help();
+        return kExitOk;
+    }
+    if (name == "--version") {
+        fmt::print("fapgen {}\n", FAPGEN_VERSION);
+        return kExitOk;
+    }
+    for (const Command& c : command_table()) {
+        if (c.name != name) continue;
+        args.erase(args.begin());
+        try {
+            return c.run(args);
+        } catch (const std::exception& e) {
+            fmt::print(stderr, "fapgen {}: {}\n", name, e.what());
+            return kExitTrouble;
+        }
+    }
+    fmt::print(stderr, "fapgen: unknown command '{}'\nTry 'fapgen --help'.\n", name);
+    return kExitTrouble;
+}

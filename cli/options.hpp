@@ -1,0 +1,39 @@
+// Option parsing shared by the subcommands: --help, usage errors, exit statuses.
+#pragma once
+
+#include <boost/program_options.hpp>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace fapgen::cli {
+
+namespace po = boost::program_options;
+
+struct CommandLine {
+    CommandLine(std::string_view command_name, std::string_view usage_line,
+                std::string_view about_text)
+        : command(command_name), usage(usage_line), about(about_text) {}
+
+    std::string_view command;  // "validate"
+    std::string_view usage;    // "fapgen validate [options] FILE..."
+    std::string_view about;    // one paragraph shown by --help
+    po::options_description options{"Options"};
+    po::positional_options_description positional;
+};
+
+// Parses args into `vm`. Prints help and returns kExitOk for --help; prints a usage error and
+// returns kExitTrouble for bad options; returns nullopt when the command should run.
+std::optional<int> parse_command_line(CommandLine& cl, const std::vector<std::string>& args,
+                                      po::variables_map& vm);
+
+// `fapgen CMD: message` on stderr.
+void print_usage_error(std::string_view command, std::string_view message);
+
+enum class ReportFormat { text, json };
+// Adds `--format text|json` to the options.
+void add_format_option(CommandLine& cl, std::string& format);
+std::optional<ReportFormat> parse_format(std::string_view command, const std::string& format);
+
+} // namespace fapgen::cli

@@ -1,0 +1,23 @@
+add_library(fap
+  src/diagnostic.cpp
+  src/output.cpp
+  src/players.cpp
+  src/reader.cpp
+  src/stream.cpp
+  src/table.cpp
+  src/writer.cpp)
+add_library(fapgen::fap ALIAS fap)
+set_target_properties(fap PROPERTIES OUTPUT_NAME fapgen_fap EXPORT_NAME fap
+                                     POSITION_INDEPENDENT_CODE ON)
+target_include_directories(fap PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                      $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_features(fap PUBLIC cxx_std_20)
+target_link_libraries(fap PUBLIC fmt::fmt)
+fapgen_target_defaults(fap)
+
+if(FAPGEN_INSTALL)
+  install(TARGETS fap EXPORT fapgenTargets
+          ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+          LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+endif()

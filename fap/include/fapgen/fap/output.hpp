@@ -1,0 +1,33 @@
+// An output file that is complete or absent: written to a temporary beside it, renamed at commit.
+#pragma once
+
+#include <filesystem>
+#include <fstream>
+#include <ostream>
+#include <string>
+
+namespace fapgen::fap {
+
+class OutputFile {
+public:
+    // "-" writes to standard output, all at once at commit.
+    // Throws std::runtime_error naming the path when the temporary cannot be created.
+    explicit OutputFile(std::string path);
+    ~OutputFile(); // removes the temporary unless committed
+    OutputFile(const OutputFile&) = delete;
+    OutputFile& operator=(const OutputFile&) = delete;
+
+    std::ostream& stream();
+    // Flushes, then renames the temporary over the destination. Throws on failure.
+    void commit();
+    const std::string& path() const { return path_; }
+    bool to_stdout() const { return path_ == "-"; }
+
+private:
+    std::string path_;
+    std::filesystem::path temporary_;
+    std::ofstream file_;
+    bool committed_ = false;
+};
+
+} // namespace fapgen::fap

@@ -1,0 +1,83 @@
+// Streaming reader for ASCII .fap files in every dialect real players write.
+#pragma once
+
+#include "fapgen/fap/diagnostic.hpp"
+#include "fapgen/fap/players.hpp"
+#include "fapgen/fap/stream.hpp"
+
+#include <array>
+#include <cstdint>
+#include <istream>
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+
+namespace fapgen::fap {
+
+// Every way a readable file departs from the most compatible form. Each is reported as a
+// warning naming the players that would fail on it.
+enum class Deviation : std::uint8_t {
+    byte_order_mark,
+    comment_before_header,
+    comment_after_header,
+    blank_line,
+    crlf,
+    tab_separator,
+    irregular_spacing,
+    name_with_spaces,
+    version_2_0,
+    version_other,
+    mask_69_tokens,
+    decimal_value,
+    high_level_fap,
+    high_level_one_token,
+    numbered_from_1,
+    skipped_frames,
+    no_final_newline,
+};
+inline constexpr std::size_t kDeviationCount = 17;
+
+struct DeviationInfo {
+    Deviation deviation;
+    std::string_view key;         // stable id in reports, e.g. "mask-69-tokens"
+    PlayerSet players;            // who would fail or misread; empty: cosmetic only
+    std::string_view consequence; // what those players do, completes the warning sentence
+};
+
+std::span<const DeviationInfo, kDeviationCount> deviation_table();
+const DeviationInfo& deviation_info(Deviation deviation);
+
+// What the reader saw of each deviation: how often, and where first.
+struct DeviationSeen {
+    std::size_t count = 0;
+    SourceLocation first;
+};
+
+class Reader {
+public:
+    // Reads the header at once; throws fapgen::Error when it is missing or malformed.
+    // Warnings go to `sink` the first time each deviation is seen.
+    Reader(std::istream& in, std::string file_name, DiagnosticSink sink = {});
+    ~Reader();
+    Reader(const Reader&) = delete;
+    Reader& operator=(const Reader&) = delete;
+
+    const Header& header() const;
+
+    // The next frame, or nullopt at the end of the stream. Throws fapgen::Error on
+    // malformed input, including a stream that ends before its header's frame count.
+    std::optional<Frame> next();
+
+    const std::array<DeviationSeen, kDeviationCount>& deviations() const;
+    const std::string& file_name() const;
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+// Longest line the reader accepts; longer lines are an error, not an allocation.
+inline constexpr std::size_t kMaxLineLength = 1 << 20;
+
+} // namespace fapgen::fap

@@ -1,0 +1,57 @@
+// Writes FAP streams in the most compatible form real players read.
+#pragma once
+
+#include "fapgen/fap/players.hpp"
+#include "fapgen/fap/stream.hpp"
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <ostream>
+#include <string>
+
+namespace fapgen::fap {
+
+struct WriteOptions {
+    // Without a target, the writer emits the form every known player reads, keeping FAPs 1
+    // and 2 in the standard layout (4 and 6 tokens). A single target player adapts that: VREng
+    // and Greta Java read FAPs 1 and 2 as one token each. With `all_players`, FAPs 1 and 2 are
+    // masked off, since no layout of them satisfies every player.
+    std::optional<Player> target;
+    bool all_players = false;
+};
+
+// What a write had to change to reach the requested form.
+struct WriteReport {
+    std::int64_t frames_filled = 0;       // missing frames written with an empty mask
+    std::int64_t values_rounded = 0;      // non-integer values rounded to the nearest integer
+    std::int64_t high_level_dropped = 0;  // frames whose FAP 1 or 2 was masked off
+    std::int64_t high_level_narrowed = 0; // frames whose FAP 1 or 2 lost fields (one-token form)
+    bool name_changed = false;            // spaces in the name replaced by '_'
+    bool version_changed = false;         // version rewritten to 2.1
+};
+
+// Streams frames to `out`. Frames must come in increasing index order; gaps are filled with
+// empty frames so that every frame 0..frame_count-1 is present.
+class Writer {
+public:
+    Writer(std::ostream& out, Header header, WriteOptions options = {});
+    ~Writer();
+    Writer(const Writer&) = delete;
+    Writer& operator=(const Writer&) = delete;
+
+    const Header& header() const;
+    void write(const Frame& frame);
+    // Fills any frames left up to the frame count and flushes. Throws std::runtime_error
+    // if the stream cannot be written.
+    const WriteReport& finish();
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+// The name as the most compatible form needs it: one token, never empty.
+std::string compatible_name(std::string_view name);
+
+} // namespace fapgen::fap

@@ -1,0 +1,73 @@
+#include "fapgen/fap/diagnostic.hpp"
+
+#include <utility>
+
+namespace fapgen {
+
+std::string_view severity_name(Severity severity) {
+    switch (severity) {
+    case Severity::note: return "note";
+    case Severity::warning: return "warning";
+    case Severity::error: return "error";
+    }
+    return "error";
+}
+
+namespace {
+
+// Keeps a caret line aligned with its source line: tabs stay tabs, everything else is a space.
+std::string caret_line(std::string_view source, std::size_t column, std::size_t span) {
+    std::string out;
+    for (std::size_t i = 0; i + 1 < column && i < source.size(); ++i)
+        out += source[i] == '\t' ? '\t' : ' ';
+    if (column > source.size() + 1) out.append(column - 1 - source.size(), ' ');
+    out += '^';
+    if (span > 1) out.append(span - 1, '~');
+    return out;
+}
+
+// Control bytes in a source line would garble the terminal; show them as '?'.
+std::string printable(std::string_view source) {
+    std::string out(source);
+    for (char& c : out)
+        if ((static_cast<unsigned char>(c) < 0x20 && c != '\t') || c == 0x7f) c = '?';
+    return out;
+}
+
+} // namespace
+
+std::string render(const Diagnostic& d) {
+    std::string out = d.where.file;
+    if (d.where.line > 0) out += fmt::format(":{}", d.where.line);
+    if (d.where.line > 0 && d.where.column > 0) out += fmt::format(":{}", d.where.column);
+    out += fmt::format(": {}: {}", severity_name(d.severity), d.message);
+    if (d.where.line > 0 && d.where.column > 0) {
+        constexpr std::size_t kShown = 200; // long lines are cut around the caret
+        std::string_view line = d.source_line;
+        std::size_t column = d.where.column;
+        std::size_t first = column > kShown / 2 ? column - kShown / 2 : 0;
+        if (first > line.size()) first = line.size();
+        line = line.substr(first, kShown);
+        column -= first;
+        out += "\n    " + printable(line);
+        out += "\n    " + caret_line(line, column, d.span);
+    }
+    return out;
+}
+
+Error::Error(Diagnostic diagnostic)
+    : std::runtime_error(render(diagnostic)), diagnostic_(std::move(diagnostic)) {}
+
+Error error_at(SourceLocation where, std::string source_line, std::size_t span, std::string code,
+               std::string message) {
+    Diagnostic d;
+    d.severity = Severity::error;
+    d.where = std::move(where);
+    d.source_line = std::move(source_line);
+    d.span = span == 0 ? 1 : span;
+    d.code = std::move(code);
+    d.message = std::move(message);
+    return Error(std::move(d));
+}
+
+} // namespace fapgen

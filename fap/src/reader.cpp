@@ -1,0 +1,519 @@
+#include "fapgen/fap/reader.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <fmt/format.h>
+#include <limits>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+namespace fapgen::fap {
+namespace {
+
+using P = Player;
+
+constexpr std::array<DeviationInfo, kDeviationCount> kDeviations{{
+    {Deviation::byte_order_mark, "byte-order-mark", PlayerSet::all(),
+     "a UTF-8 byte-order mark: every known player reads it as part of the version"},
+    {Deviation::comment_before_header, "comment-before-header", {P::greta_java},
+     "a comment line: Greta Java reads none, and takes it for the header"},
+    {Deviation::comment_after_header, "comment-after-header", {P::xface, P::greta_java},
+     "a comment line after the header: Xface fails to load the file, and Greta Java takes it "
+     "for a mask or data line"},
+    {Deviation::blank_line, "blank-line", {P::greta, P::greta_java},
+     "a blank line: Greta and Greta Java read lines strictly in pairs and lose the frame "
+     "alignment"},
+    {Deviation::crlf, "crlf", {}, "CRLF line endings: every known player reads them, but LF is "
+                                  "the most compatible form"},
+    {Deviation::tab_separator, "tab-separator", {P::vreng},
+     "tab-separated tokens: VREng splits on spaces only and misreads the values"},
+    {Deviation::irregular_spacing, "irregular-spacing", {},
+     "leading, trailing or repeated spaces: every known player reads them, but single spaces are "
+     "the most compatible form"},
+    {Deviation::name_with_spaces, "name-with-spaces", {P::xface, P::greta, P::vreng, P::visage},
+     "a stream name with spaces: Xface, Greta, VREng and visage read the name as one token and "
+     "take its second word for the frame rate"},
+    {Deviation::version_2_0, "version-2.0", {P::greta, P::vreng},
+     "version 2.0: Greta warns, and VREng divides every value of a version 2.0 file by 20"},
+    {Deviation::version_other, "version-other", {P::greta, P::vreng},
+     "a version other than 2.0 or 2.1: Greta warns and VREng refuses the file"},
+    {Deviation::mask_69_tokens, "mask-69-tokens", {P::xface, P::visage},
+     "69 mask tokens: Xface and visage read one FAP off from here on"},
+    {Deviation::decimal_value, "decimal-value", {P::greta, P::greta_java, P::vreng, P::visage},
+     "a decimal value: Greta, Greta Java, VREng and visage read integers only"},
+    {Deviation::high_level_fap, "high-level-fap", {P::greta_java, P::vreng},
+     "FAP 1 or 2 with its 4 or 6 fields: Greta Java and VREng read one token per FAP and "
+     "misread every later value"},
+    {Deviation::high_level_one_token, "high-level-one-token", {P::xface, P::greta, P::visage},
+     "FAP 1 or 2 written as one token: Xface, Greta and visage expect 4 and 6 fields and "
+     "misread every later value"},
+    {Deviation::numbered_from_1, "numbered-from-1", {P::xface},
+     "frames numbered from 1: Xface uses the frame number as an index and writes the last frame "
+     "past the end of the stream"},
+    {Deviation::skipped_frames, "skipped-frames", {P::xface, P::greta},
+     "skipped frames: Greta needs exactly as many frames as the header says, and Xface shows "
+     "the missing ones as the neutral face"},
+    {Deviation::no_final_newline, "no-final-newline", {P::greta},
+     "no newline at the end of the file: Greta's reader would loop on the last line"},
+}};
+
+constexpr bool deviation_table_in_order() {
+    for (std::size_t i = 0; i < kDeviationCount; ++i)
+        if (static_cast<std::size_t>(kDeviations[i].deviation) != i) return false;
+    return true;
+}
+static_assert(deviation_table_in_order(), "deviation rows must follow the enum's order");
+
+constexpr std::int64_t kMaxFrameCount = 1'000'000'000; // 1.3 years at 25 fps
+constexpr double kMaxValue = 2147483647.0;             // values must fit 32-bit integer readers
+
+struct Token {
+    std::string_view text;
+    std::size_t column; // 1-based
+};
+
+bool is_space(char c) { return c == ' ' || c == '\t'; }
+
+bool is_integer_syntax(std::string_view s) {
+    if (!s.empty() && (s.front() == '-' || s.front() == '+')) s.remove_prefix(1);
+    if (s.empty()) return false;
+    for (char c : s)
+        if (c < '0' || c > '9') return false;
+    return true;
+}
+
+std::optional<double> parse_number(std::string_view s) {
+    if (!s.empty() && s.front() == '+') s.remove_prefix(1);
+    if (s.empty() || s.front() == '+') return std::nullopt;
+    double value = 0;
+    auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), value);
+    if (ec != std::errc{} || end != s.data() + s.size() || !std::isfinite(value))
+        return std::nullopt;
+    return value;
+}
+
+std::optional<std::int64_t> parse_integer(std::string_view s) {
+    if (!s.empty() && s.front() == '+') s.remove_prefix(1);
+    std::int64_t value = 0;
+    auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), value);
+    if (ec != std::errc{} || end != s.data() + s.size() || s.empty()) return std::nullopt;
+    return value;
+}
+
+// Shows a token in a message; long or binary tokens are shortened.
+std::string quoted(std::string_view token) {
+    constexpr std::size_t kMax = 24;
+    std::string out(token.substr(0, kMax));
+    for (char& c : out)
+        if (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) >= 0x7f) c = '?';
+    if (token.size() > kMax) out += "...";
+    return "'" + out + "'";
+}
+
+std::string plural(std::size_t n, std::string_view one, std::string_view many) {
+    return fmt::format("{} {}", n, n == 1 ? one : many);
+}
+
+} // namespace
+
+std::span<const DeviationInfo, kDeviationCount> deviation_table() { return kDeviations; }
+
+const DeviationInfo& deviation_info(Deviation deviation) {
+    return kDeviations[static_cast<std::size_t>(deviation)];
+}
+
+struct Reader::Impl {
+    std::istream& in;
+    std::string file;
+    DiagnosticSink sink;
+    Header header;
+    std::array<DeviationSeen, kDeviationCount> seen{};
+
+    std::string line;            // current line, without its line ending
+    std::size_t line_number = 0; // of `line`
+    bool at_eof = false;
+    bool ended_without_newline = false;
+    std::size_t header_line = 0;
+    std::size_t skip = 0; // bytes at the start of `line` that are not content (a byte-order mark)
+
+    std::int64_t index_base = 0;       // 1 when the file numbers frames from 1
+    std::int64_t previous_index = -1;  // last frame read
+    std::size_t previous_line = 0;     // its data line
+    bool finished = false;
+
+    Impl(std::istream& stream, std::string name, DiagnosticSink s)
+        : in(stream), file(std::move(name)), sink(std::move(s)) {}
+
+    SourceLocation at(std::size_t column) const { return {file, line_number, column}; }
+
+    [[noreturn]] void fail(std::size_t column, std::size_t span, std::string code,
+                           std::string message) const {
+        throw error_at(at(column), line, span, std::move(code), std::move(message));
+    }
+
+    void deviate(Deviation d, std::size_t column, std::size_t span = 1,
+                 std::string detail = {}) {
+        DeviationSeen& s = seen[static_cast<std::size_t>(d)];
+        if (s.count++ > 0) return; // each deviation is reported once, where first seen
+        s.first = at(column);
+        if (!sink) return;
+        const DeviationInfo& info = deviation_info(d);
+        Diagnostic diag;
+        diag.severity = info.players.empty() ? Severity::note : Severity::warning;
+        diag.where = s.first;
+        diag.source_line = line;
+        diag.span = span;
+        diag.code = std::string(info.key);
+        diag.message = detail.empty() ? std::string(info.consequence)
+                                      : fmt::format("{} ({})", info.consequence, detail);
+        sink(diag);
+    }
+
+    // Reads the next physical line; false at the end of the input.
+    bool read_line() {
+        if (at_eof) return false;
+        line.clear();
+        std::streambuf* buf = in.rdbuf();
+        bool any = false;
+        for (;;) {
+            int c = buf ? buf->sbumpc() : std::char_traits<char>::eof();
+            if (c == std::char_traits<char>::eof()) {
+                at_eof = true;
+                if (!any) return false;
+                ended_without_newline = true;
+                break;
+            }
+            any = true;
+            if (c == '\n') break;
+            if (line.size() >= kMaxLineLength) {
+                ++line_number;
+                fail(line.size() + 1, 1, "line-too-long",
+                     fmt::format("expected a line of at most {} bytes, found a longer one",
+                                 kMaxLineLength));
+            }
+            line.push_back(static_cast<char>(c));
+        }
+        ++line_number;
+        if (!line.empty() && line.back() == '\r') {
+            line.pop_back();
+            deviate(Deviation::crlf, line.size() + 1);
+        }
+        return true;
+    }
+
+    std::vector<Token> tokenize() {
+        std::vector<Token> tokens;
+        std::size_t i = skip;
+        bool irregular = false;
+        std::size_t irregular_column = 0;
+        while (i < line.size()) {
+            std::size_t start = i;
+            while (i < line.size() && is_space(line[i])) {
+                if (line[i] == '\t') deviate(Deviation::tab_separator, i + 1);
+                ++i;
+            }
+            std::size_t gap = i - start;
+            bool leading = start == skip && gap > 0;
+            bool trailing = i == line.size() && gap > 0;
+            if (!irregular && (leading || trailing || gap > 1)) {
+                irregular = true;
+                irregular_column = start + 1;
+            }
+            if (i == line.size()) break;
+            std::size_t begin = i;
+            while (i < line.size() && !is_space(line[i])) ++i;
+            tokens.push_back({std::string_view(line).substr(begin, i - begin), begin + 1});
+        }
+        if (irregular) deviate(Deviation::irregular_spacing, irregular_column);
+        return tokens;
+    }
+
+    static bool is_blank(std::string_view s) {
+        for (char c : s)
+            if (!is_space(c)) return false;
+        return true;
+    }
+    static bool is_comment(std::string_view s) {
+        std::size_t i = 0;
+        while (i < s.size() && is_space(s[i])) ++i;
+        return i < s.size() && s[i] == '#';
+    }
+
+    // Next line that carries content, skipping (and reporting) comments and blank lines.
+    bool next_content_line() {
+        while (read_line()) {
+            if (is_blank(line)) {
+                deviate(Deviation::blank_line, 1);
+                continue;
+            }
+            if (is_comment(line)) {
+                deviate(header_line == 0 ? Deviation::comment_before_header
+                                         : Deviation::comment_after_header,
+                        1);
+                continue;
+            }
+            return true;
+        }
+        return false;
+    }
+
+    // Moves to just past the end of the input, for "file ends here" errors; returns the column.
+    std::size_t point_at_end() {
+        if (ended_without_newline) return line.size() + 1;
+        ++line_number;
+        line.clear();
+        return 1;
+    }
+
+    void read_header() {
+        if (!next_content_line()) {
+            if (line_number == 0) {
+                line_number = 1;
+                fail(1, 1, "empty-file",
+                     "expected a header line 'VERSION NAME FPS NFRAMES', found an empty file");
+            }
+            fail(point_at_end(), 1, "missing-header",
+                 "expected a header line 'VERSION NAME FPS NFRAMES', found only comments and "
+                 "blank lines");
+        }
+        header_line = line_number;
+        if (line.starts_with("\xEF\xBB\xBF")) {
+            deviate(Deviation::byte_order_mark, 1, 3);
+            skip = 3;
+        }
+        std::vector<Token> t = tokenize();
+        skip = 0;
+        if (t.size() < 4)
+            fail(line.size() + 1, 1, "header-fields",
+                 fmt::format("expected a header 'VERSION NAME FPS NFRAMES', found {}",
+                             plural(t.size(), "field", "fields")));
+
+        const Token& version = t.front();
+        auto version_number = parse_number(version.text);
+        if (!version_number)
+            fail(version.column, version.text.size(), "header-version",
+                 fmt::format("expected a version number such as 2.1, found {}",
+                             quoted(version.text)));
+        header.version = std::string(version.text);
+        if (std::abs(*version_number - 2.0) < 1e-9)
+            deviate(Deviation::version_2_0, version.column, version.text.size());
+        else if (std::abs(*version_number - 2.1) >= 1e-9)
+            deviate(Deviation::version_other, version.column, version.text.size(),
+                    fmt::format("version {}", version.text));
+
+        const Token& rate = t[t.size() - 2];
+        auto fps = parse_number(rate.text);
+        if (!fps)
+            fail(rate.column, rate.text.size(), "header-frame-rate",
+                 fmt::format("expected a frame rate in frames per second, found {}",
+                             quoted(rate.text)));
+        if (*fps <= 0 || *fps > 1000)
+            fail(rate.column, rate.text.size(), "header-frame-rate",
+                 fmt::format("expected a frame rate above 0 and at most 1000, found {}",
+                             rate.text));
+        header.frame_rate = *fps;
+
+        const Token& count = t.back();
+        auto frames = parse_integer(count.text);
+        if (!frames)
+            fail(count.column, count.text.size(), "header-frame-count",
+                 fmt::format("expected a whole number of frames, found {}", quoted(count.text)));
+        if (*frames < 0 || *frames > kMaxFrameCount)
+            fail(count.column, count.text.size(), "header-frame-count",
+                 fmt::format("expected a frame count from 0 to {}, found {}", kMaxFrameCount,
+                             count.text));
+        header.frame_count = *frames;
+
+        const Token& first_name = t[1];
+        const Token& last_name = t[t.size() - 3];
+        std::size_t name_end = last_name.column - 1 + last_name.text.size();
+        header.name = line.substr(first_name.column - 1, name_end - (first_name.column - 1));
+        if (t.size() > 4)
+            deviate(Deviation::name_with_spaces, first_name.column,
+                    name_end - (first_name.column - 1));
+    }
+
+    Mask read_mask(std::size_t& mask_line) {
+        mask_line = line_number;
+        std::vector<Token> t = tokenize();
+        Mask mask;
+        for (std::size_t i = 0; i < t.size() && i < kFapCount + 1; ++i) {
+            if (t[i].text != "0" && t[i].text != "1")
+                fail(t[i].column, t[i].text.size(), "mask-token",
+                     fmt::format("expected mask token {} to be 0 or 1, found {}", i + 1,
+                                 quoted(t[i].text)));
+            if (i < kFapCount && t[i].text == "1") mask.set(static_cast<int>(i) + 1);
+        }
+        if (t.size() < kFapCount)
+            fail(line.size() + 1, 1, "mask-length",
+                 fmt::format("expected a mask of 68 tokens, found {}", t.size()));
+        if (t.size() > kFapCount + 1)
+            fail(t[kFapCount + 1].column, line.size() - t[kFapCount + 1].column + 1,
+                 "mask-length", fmt::format("expected a mask of 68 tokens, found {}", t.size()));
+        if (t.size() == kFapCount + 1)
+            deviate(Deviation::mask_69_tokens, t[kFapCount].column, t[kFapCount].text.size());
+        return mask;
+    }
+
+    int read_field(const Token& token, std::string_view what) {
+        auto n = parse_integer(token.text);
+        if (!n || *n < std::numeric_limits<int>::min() || *n > std::numeric_limits<int>::max())
+            fail(token.column, token.text.size(), "field-value",
+                 fmt::format("expected an integer {}, found {}", what, quoted(token.text)));
+        return static_cast<int>(*n);
+    }
+
+    double read_value(const Token& token, int fap) {
+        auto v = parse_number(token.text);
+        if (!v)
+            fail(token.column, token.text.size(), "value",
+                 fmt::format("expected a number for FAP {} ({}), found {}", fap,
+                             fap_info(fap).name, quoted(token.text)));
+        if (std::abs(*v) > kMaxValue)
+            fail(token.column, token.text.size(), "value-range",
+                 fmt::format("expected a value within +/-2147483647 for FAP {} ({}), found {}",
+                             fap, fap_info(fap).name, token.text));
+        if (!is_integer_syntax(token.text))
+            deviate(Deviation::decimal_value, token.column, token.text.size());
+        return *v;
+    }
+
+    void read_data(Frame& frame, std::size_t mask_line) {
+        std::vector<Token> t = tokenize();
+        const Token& number = t.front(); // a content line has at least one token
+        auto n = parse_integer(number.text);
+        if (!n || *n < 0)
+            fail(number.column, number.text.size(), "frame-number",
+                 fmt::format("expected a frame number (a whole number from 0), found {}",
+                             quoted(number.text)));
+        if (previous_index < 0 && *n == 1) {
+            index_base = 1;
+            deviate(Deviation::numbered_from_1, number.column, number.text.size());
+        }
+        std::int64_t index = *n - index_base;
+        if (index <= previous_index)
+            fail(number.column, number.text.size(), "frame-order",
+                 fmt::format("expected a frame number after {} (line {}), found {}",
+                             previous_index + index_base, previous_line, *n));
+        if (index >= header.frame_count)
+            fail(number.column, number.text.size(), "frame-beyond-count",
+                 fmt::format("expected at most frame {}, as the header (line {}) announces {}, "
+                             "found frame {}",
+                             header.frame_count - 1 + index_base, header_line,
+                             plural(static_cast<std::size_t>(header.frame_count), "frame",
+                                    "frames"),
+                             *n));
+        if (index > previous_index + 1)
+            deviate(Deviation::skipped_frames, number.column, number.text.size(),
+                    fmt::format("frame {} follows frame {}", *n, previous_index + index_base));
+
+        const std::size_t values = t.size() - 1;
+        const std::size_t expected = value_token_count(frame.mask);
+        bool one_token = false;
+        if (values != expected) {
+            const bool high_level =
+                frame.mask.test(kVisemeFap) || frame.mask.test(kExpressionFap);
+            if (high_level && values == value_token_count(frame.mask, true)) {
+                one_token = true;
+                deviate(Deviation::high_level_one_token, number.column);
+            } else {
+                std::string what = fmt::format(
+                    "{} for the {} masked on line {}", plural(expected, "value", "values"),
+                    plural(frame.mask.count(), "FAP", "FAPs"), mask_line);
+                if (values < expected)
+                    fail(line.size() + 1, 1, "too-few-values",
+                         fmt::format("expected {}, found {}", what, values));
+                const Token& extra = t[expected + 1];
+                fail(extra.column, line.size() - extra.column + 1, "too-many-values",
+                     fmt::format("expected {}, found {}", what, values));
+            }
+        } else if (frame.mask.test(kVisemeFap) || frame.mask.test(kExpressionFap)) {
+            deviate(Deviation::high_level_fap, number.column);
+        }
+
+        std::size_t k = 1;
+        if (frame.mask.test(kVisemeFap)) {
+            Viseme& v = frame.viseme;
+            v.select1 = read_field(t[k++], "viseme_select1");
+            if (!one_token) {
+                v.select2 = read_field(t[k++], "viseme_select2");
+                v.blend = read_field(t[k++], "viseme_blend");
+                v.def = read_field(t[k++], "viseme_def");
+            }
+        }
+        if (frame.mask.test(kExpressionFap)) {
+            Expression& e = frame.expression;
+            e.select1 = read_field(t[k++], "expression_select1");
+            if (!one_token) {
+                e.intensity1 = read_field(t[k++], "expression_intensity1");
+                e.select2 = read_field(t[k++], "expression_select2");
+                e.intensity2 = read_field(t[k++], "expression_intensity2");
+                e.init_face = read_field(t[k++], "init_face");
+                e.def = read_field(t[k++], "expression_def");
+            }
+        }
+        for (int fap = 3; fap <= kFapCount; ++fap)
+            if (frame.mask.test(fap)) frame.set_value(fap, read_value(t[k++], fap));
+
+        frame.index = index;
+        previous_index = index;
+        previous_line = line_number;
+    }
+
+    std::optional<Frame> next() {
+        if (finished) return std::nullopt;
+        if (!next_content_line()) {
+            finished = true;
+            const std::int64_t last = header.frame_count - 1;
+            if (previous_index < last) {
+                const std::size_t column = point_at_end();
+                std::string found =
+                    previous_index < 0
+                        ? std::string("no frame")
+                        : fmt::format("the last is frame {}", previous_index + index_base);
+                fail(column, 1, "truncated",
+                     fmt::format("expected {} as the header (line {}) announces, found {}: the "
+                                 "file is truncated",
+                                 plural(static_cast<std::size_t>(header.frame_count), "frame",
+                                        "frames"),
+                                 header_line, found));
+            }
+            if (ended_without_newline) {
+                deviate(Deviation::no_final_newline, line.size() + 1);
+            }
+            return std::nullopt;
+        }
+        Frame frame;
+        std::size_t mask_line = 0;
+        frame.mask = read_mask(mask_line);
+        if (!next_content_line()) {
+            const std::size_t column = point_at_end();
+            fail(column, 1, "truncated",
+                 fmt::format("expected the data line of the mask on line {}, found the end of "
+                             "the file",
+                             mask_line));
+        }
+        read_data(frame, mask_line);
+        return frame;
+    }
+};
+
+Reader::Reader(std::istream& in, std::string file_name, DiagnosticSink sink)
+    : impl_(std::make_unique<Impl>(in, std::move(file_name), std::move(sink))) {
+    impl_->read_header();
+}
+
+Reader::~Reader() = default;
+
+const Header& Reader::header() const { return impl_->header; }
+
+std::optional<Frame> Reader::next() { return impl_->next(); }
+
+const std::array<DeviationSeen, kDeviationCount>& Reader::deviations() const {
+    return impl_->seen;
+}
+
+const std::string& Reader::file_name() const { return impl_->file; }
+
+} // namespace fapgen::fap
