@@ -1,0 +1,681 @@
+// fapgen validate | info | convert | diff: the commands that rest on the format layer alone.
+#include "command.hpp"
+#include "input.hpp"
+#include "json.hpp"
+#include "options.hpp"
+
+#include "fapgen/fap/output.hpp"
+#include "fapgen/fap/reader.hpp"
+#include "fapgen/fap/writer.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+#include <map>
+#include <optional>
+#include <vector>
+
+namespace fapgen::cli {
+namespace {
+
+using fap::Deviation;
+using fap::Player;
+
+// --target: one player, every player, or none given.
+struct Target {
+    std::optional<Player> player;
+    bool all = false;
+    bool given() const { return player || all; }
+};
+
+std::string target_choices() {
+    std::string out;
+    for (const fap::PlayerInfo& p : fap::player_table()) out += std::string(p.key) + "|";
+    return out + "all";
+}
+
+std::optional<Target> parse_target(std::string_view command, const std::string& text) {
+    if (text.empty()) return Target{};
+    if (text == "all") return Target{std::nullopt, true};
+    if (auto p = fap::find_player(text)) return Target{p, false};
+    print_usage_error(command,
+                      fmt::format("--target: expected {}, found '{}'", target_choices(), text));
+    return std::nullopt;
+}
+
+// Which deviations a report shows: all of them without --target; with it, only those that
+// trip up the targeted players.
+bool concerns(const fap::DeviationInfo& info, const Target& target) {
+    if (!target.given()) return true;
+    if (target.all) return !info.players.empty();
+    return info.players.contains(*target.player);
+}
+
+const fap::DeviationInfo* deviation_by_key(std::string_view key) {
+    for (const fap::DeviationInfo& d : fap::deviation_table())
+        if (d.key == key) return &d;
+    return nullptr;
+}
+
+void write_diagnostic_json(JsonWriter& j, const Diagnostic& d) {
+    j.begin_object();
+    j.key("severity").value(severity_name(d.severity));
+    j.key("code").value(d.code);
+    j.key("file").value(d.where.file);
+    j.key("line").value(d.where.line);
+    j.key("column").value(d.where.column);
+    j.key("message").value(d.message);
+    if (const fap::DeviationInfo* info = deviation_by_key(d.code)) {
+        j.key("players").begin_array();
+        for (const fap::PlayerInfo& p : fap::player_table())
+            if (info->players.contains(p.player)) j.value(p.key);
+        j.end_array();
+    }
+    j.end_object();
+}
+
+void write_header_json(JsonWriter& j, const fap::Header& h) {
+    j.begin_object();
+    j.key("version").value(h.version);
+    j.key("name").value(h.name);
+    j.key("frame_rate").value(h.frame_rate);
+    j.key("frame_count").value(h.frame_count);
+    j.key("duration_seconds").value(h.duration_seconds());
+    j.end_object();
+}
+
+// ---------------------------------------------------------------------------------- validate
+
+struct Validation {
+    std::string file;
+    bool opened = false;
+    std::string io_error;
+    std::optional<fap::Header> header;
+    std::int64_t frames_present = 0;
+    std::optional<Diagnostic> error;
+    std::vector<Diagnostic> diagnostics; // shown warnings and notes
+    std::vector<std::size_t> counts;     // how often each shown diagnostic occurred
+    std::size_t warnings = 0;
+};
+
+Validation validate_file(const std::string& path, const Target& target) {
+    Validation v;
+    v.file = path;
+    try {
+        InputFile input(path);
+        v.opened = true;
+        v.file = input.display_name();
+        std::vector<Diagnostic> seen;
+        auto sink = [&](const Diagnostic& d) { seen.push_back(d); };
+        try {
+            fap::Reader reader(input.stream(), input.display_name(), sink);
+            v.header = reader.header();
+            while (auto frame = reader.next()) ++v.frames_present;
+            for (const Diagnostic& d : seen) {
+                const fap::DeviationInfo* info = deviation_by_key(d.code);
+                if (info && !concerns(*info, target)) continue;
+                v.diagnostics.push_back(d);
+                v.counts.push_back(
+                    info ? reader.deviations()[static_cast<std::size_t>(info->deviation)].count
+                         : 1);
+                if (d.severity == Severity::warning) ++v.warnings;
+            }
+        } catch (const Error& e) {
+            v.error = e.diagnostic();
+        }
+    } catch (const std::runtime_error& e) {
+        v.io_error = e.what();
+    }
+    return v;
+}
+
+int run_validate_command(const std::vector<std::string>& args) {
+    CommandLine cl{"validate", "fapgen validate [options] FILE...",
+                   "Checks .fap files. Malformed input is an error (FILE:LINE:COL); every "
+                   "departure from the most compatible form is a warning naming the players "
+                   "that would fail on it, or a note when no known player does.\nExit status: "
+                   "0 all valid, 1 any invalid (or any warning with --strict), 2 usage or I/O "
+                   "trouble."};
+    std::vector<std::string> files;
+    std::string target_text, format_text;
+    cl.options.add_options()("strict", "count warnings as failures")(
+        "target", po::value(&target_text),
+        fmt::format("report only what these players would fail on: {}", target_choices())
+            .c_str())("quiet,q", "print nothing but errors")(
+        "verbose,v", "also print notes: departures from the most compatible form that no "
+                     "known player fails on")(
+        "file", po::value(&files)->multitoken(), "files to check ('-' is standard input)");
+    add_format_option(cl, format_text);
+    cl.positional.add("file", -1);
+    po::variables_map vm;
+    if (auto exit = parse_command_line(cl, args, vm)) return *exit;
+    auto format = parse_format(cl.command, format_text);
+    auto target = parse_target(cl.command, target_text);
+    if (!format || !target) return kExitTrouble;
+    if (files.empty()) {
+        print_usage_error(cl.command, "expected at least one FILE");
+        return kExitTrouble;
+    }
+    const bool strict = vm.count("strict") > 0;
+    const bool quiet = vm.count("quiet") > 0;
+    const bool verbose = vm.count("verbose") > 0;
+
+    bool any_invalid = false, any_trouble = false;
+    JsonWriter j;
+    j.begin_object().key("files").begin_array();
+    for (const std::string& path : files) {
+        Validation v = validate_file(path, *target);
+        const bool valid = v.opened && !v.error && !(strict && v.warnings > 0);
+        if (!v.opened) any_trouble = true;
+        if (v.opened && !valid) any_invalid = true;
+        if (*format == ReportFormat::json) {
+            j.begin_object().key("file").value(v.file);
+            j.key("valid").value(valid);
+            if (!v.opened) j.key("io_error").value(v.io_error);
+            if (v.header) {
+                j.key("header");
+                write_header_json(j, *v.header);
+            }
+            j.key("frames_present").value(v.frames_present);
+            j.key("error");
+            if (v.error)
+                write_diagnostic_json(j, *v.error);
+            else
+                j.null();
+            j.key("diagnostics").begin_array();
+            for (std::size_t i = 0; i < v.diagnostics.size(); ++i) {
+                write_diagnostic_json(j, v.diagnostics[i]);
+            }
+            j.end_array();
+            j.key("occurrences").begin_array();
+            for (std::size_t c : v.counts) j.value(c);
+            j.end_array().end_object();
+            continue;
+        }
+        if (!v.opened) {
+            fmt::print(stderr, "fapgen validate: {}\n", v.io_error);
+            continue;
+        }
+        if (!quiet)
+            for (std::size_t i = 0; i < v.diagnostics.size(); ++i) {
+                if (v.diagnostics[i].severity == Severity::note && !verbose) continue;
+                fmt::print(stderr, "{}\n", v.diagnostics[i]);
+                if (v.counts[i] > 1)
+                    fmt::print(stderr, "    (seen {} times in this file)\n", v.counts[i]);
+            }
+        if (v.error) fmt::print(stderr, "{}\n", *v.error);
+        if (!quiet)
+            fmt::print("{}: {}{}\n", v.file, valid ? "valid" : "invalid",
+                       v.warnings > 0 ? fmt::format(" ({} warning{}{})", v.warnings,
+                                                    v.warnings == 1 ? "" : "s",
+                                                    strict ? ", --strict" : "")
+                                      : "");
+    }
+    j.end_array().key("valid").value(!any_invalid && !any_trouble).end_object();
+    if (*format == ReportFormat::json) fmt::print("{}", j.str());
+    if (any_trouble) return kExitTrouble;
+    return any_invalid ? kExitFailed : kExitOk;
+}
+
+// -------------------------------------------------------------------------------------- info
+
+struct ValueStats {
+    std::int64_t frames = 0;
+    double min = 0, max = 0, sum = 0;
+    void add(double v) {
+        if (frames == 0) min = max = v;
+        min = std::min(min, v);
+        max = std::max(max, v);
+        sum += v;
+        ++frames;
+    }
+    double mean() const { return frames > 0 ? sum / static_cast<double>(frames) : 0.0; }
+};
+
+int run_info_command(const std::vector<std::string>& args) {
+    CommandLine cl{"info", "fapgen info [options] FILE",
+                   "Summarises a .fap stream: header, duration, and for each FAP present the "
+                   "number of frames that animate it and its min / max / mean, in its FAP unit "
+                   "and, for angle FAPs, in degrees."};
+    std::string file, format_text;
+    cl.options.add_options()("file", po::value(&file), "the stream ('-' is standard input)");
+    add_format_option(cl, format_text);
+    cl.positional.add("file", 1);
+    po::variables_map vm;
+    if (auto exit = parse_command_line(cl, args, vm)) return *exit;
+    auto format = parse_format(cl.command, format_text);
+    if (!format) return kExitTrouble;
+    if (file.empty()) {
+        print_usage_error(cl.command, "expected a FILE");
+        return kExitTrouble;
+    }
+    InputFile input(file);
+    std::array<ValueStats, fap::kFapCount + 1> stats{};
+    std::int64_t present = 0;
+    std::optional<fap::Header> header;
+    try {
+        fap::Reader reader(input.stream(), input.display_name());
+        header = reader.header();
+        while (auto frame = reader.next()) {
+            ++present;
+            for (int fap = 1; fap <= fap::kFapCount; ++fap) {
+                if (!frame->mask.test(fap)) continue;
+                if (fap == fap::kVisemeFap)
+                    stats[1].add(frame->viseme.select1);
+                else if (fap == fap::kExpressionFap)
+                    stats[2].add(frame->expression.select1);
+                else
+                    stats[static_cast<std::size_t>(fap)].add(frame->value(fap));
+            }
+        }
+    } catch (const Error& e) {
+        fmt::print(stderr, "{}\n", e.diagnostic());
+        return kExitFailed;
+    }
+
+    if (*format == ReportFormat::json) {
+        JsonWriter j;
+        j.begin_object().key("file").value(input.display_name());
+        j.key("header");
+        write_header_json(j, *header);
+        j.key("frames_present").value(present);
+        j.key("faps").begin_array();
+        for (int fap = 1; fap <= fap::kFapCount; ++fap) {
+            const ValueStats& s = stats[static_cast<std::size_t>(fap)];
+            if (s.frames == 0) continue;
+            const fap::FapInfo& info = fap::fap_info(fap);
+            j.begin_object().key("fap").value(fap).key("name").value(info.name);
+            j.key("unit").value(fap::unit_info(info.unit).key);
+            j.key("frames").value(s.frames);
+            if (fap <= fap::kExpressionFap) j.key("of").value("select1");
+            j.key("min").value(s.min).key("max").value(s.max).key("mean").value(s.mean());
+            if (info.unit == fap::Unit::AU) {
+                j.key("degrees").begin_object();
+                j.key("min").value(fap::au_to_degrees(s.min));
+                j.key("max").value(fap::au_to_degrees(s.max));
+                j.key("mean").value(fap::au_to_degrees(s.mean()));
+                j.end_object();
+            }
+            j.end_object();
+        }
+        j.end_array().end_object();
+        fmt::print("{}", j.str());
+        return kExitOk;
+    }
+
+    fmt::print("file:        {}\n", input.display_name());
+    fmt::print("version:     {}\n", header->version);
+    fmt::print("name:        {}\n", header->name);
+    fmt::print("frame rate:  {} fps\n", header->frame_rate);
+    fmt::print("frames:      {} ({} present in the file)\n", header->frame_count, present);
+    fmt::print("duration:    {:.3f} s\n", header->duration_seconds());
+    std::size_t shown = 0;
+    for (const ValueStats& s : stats) shown += s.frames > 0 ? 1 : 0;
+    fmt::print("FAPs:        {} animated\n", shown);
+    if (shown == 0) return kExitOk;
+    fmt::print("\n  {:>3}  {:<22} {:<5} {:>7} {:>10} {:>10} {:>10}   {}\n", "FAP", "name", "unit",
+               "frames", "min", "max", "mean", "degrees min / max / mean");
+    for (int fap = 1; fap <= fap::kFapCount; ++fap) {
+        const ValueStats& s = stats[static_cast<std::size_t>(fap)];
+        if (s.frames == 0) continue;
+        const fap::FapInfo& info = fap::fap_info(fap);
+        std::string name(info.name);
+        if (fap <= fap::kExpressionFap) name += " (select1)";
+        fmt::print("  {:>3}  {:<22} {:<5} {:>7} {:>10.6g} {:>10.6g} {:>10.6g}", fap, name,
+                   fap::unit_info(info.unit).key, s.frames, s.min, s.max, s.mean());
+        if (info.unit == fap::Unit::AU)
+            fmt::print("   {:.3f} / {:.3f} / {:.3f}", fap::au_to_degrees(s.min),
+                       fap::au_to_degrees(s.max), fap::au_to_degrees(s.mean()));
+        fmt::print("\n");
+    }
+    return kExitOk;
+}
+
+// ----------------------------------------------------------------------------------- convert
+
+int run_convert_command(const std::vector<std::string>& args) {
+    CommandLine cl{"convert", "fapgen convert [options] IN [-o OUT]",
+                   "Rewrites any readable .fap dialect in the most compatible form: version 2.1, "
+                   "a one-token name, no comments, 68-token masks, single spaces, LF, integers, "
+                   "every frame present and numbered from 0. Values are kept; decimals are "
+                   "rounded to the nearest integer. With --target, writes the form that player "
+                   "needs (vreng and greta-java read FAPs 1 and 2 as one token; 'all' masks FAPs "
+                   "1 and 2 off). The output file is complete or not written at all."};
+    std::string in_path, out_path, target_text;
+    cl.options.add_options()("output,o", po::value(&out_path)->default_value("-"),
+                             "output file ('-' is standard output)")(
+        "target", po::value(&target_text),
+        fmt::format("write the form these players need: {}", target_choices()).c_str())(
+        "verbose,v", "also print what the reader warned about")(
+        "in", po::value(&in_path), "input stream ('-' is standard input)");
+    cl.positional.add("in", 1);
+    po::variables_map vm;
+    if (auto exit = parse_command_line(cl, args, vm)) return *exit;
+    auto target = parse_target(cl.command, target_text);
+    if (!target) return kExitTrouble;
+    if (in_path.empty()) {
+        print_usage_error(cl.command, "expected an input FILE");
+        return kExitTrouble;
+    }
+    const bool verbose = vm.count("verbose") > 0;
+    InputFile input(in_path);
+    fap::WriteReport report;
+    try {
+        fap::Reader reader(input.stream(), input.display_name(), [&](const Diagnostic& d) {
+            if (verbose) fmt::print(stderr, "{}\n", d);
+        });
+        fap::OutputFile output(out_path);
+        fap::Writer writer(output.stream(), reader.header(),
+                           fap::WriteOptions{target->player, target->all});
+        while (auto frame = reader.next()) writer.write(*frame);
+        report = writer.finish();
+        output.commit();
+    } catch (const Error& e) {
+        fmt::print(stderr, "{}\n", e.diagnostic());
+        return kExitFailed;
+    }
+    const std::string& in = input.display_name();
+    if (report.version_changed) fmt::print(stderr, "{}: note: version written as 2.1\n", in);
+    if (report.name_changed) fmt::print(stderr, "{}: note: spaces in the name written as '_'\n", in);
+    if (report.frames_filled > 0)
+        fmt::print(stderr, "{}: note: {} missing frames written with nothing masked\n", in,
+                   report.frames_filled);
+    if (report.values_rounded > 0)
+        fmt::print(stderr, "{}: note: {} decimal values rounded to integers\n", in,
+                   report.values_rounded);
+    if (report.high_level_dropped > 0)
+        fmt::print(stderr, "{}: note: FAPs 1 and 2 masked off in {} frames (no layout suits "
+                   "every player)\n",
+                   in, report.high_level_dropped);
+    if (report.high_level_narrowed > 0)
+        fmt::print(stderr, "{}: note: FAPs 1 and 2 written as one token in {} frames\n", in,
+                   report.high_level_narrowed);
+    return kExitOk;
+}
+
+// -------------------------------------------------------------------------------------- diff
+
+// Per-FAP tolerances: "5" for every FAP, "48=100,3=5" per FAP (by number or name), or both.
+struct Tolerances {
+    std::array<double, fap::kFapCount + 1> by_fap{};
+};
+
+std::optional<Tolerances> parse_tolerances(const std::vector<std::string>& specs) {
+    Tolerances t;
+    auto number = [](std::string_view s) -> std::optional<double> {
+        try {
+            std::size_t used = 0;
+            double v = std::stod(std::string(s), &used);
+            if (used != s.size() || !std::isfinite(v) || v < 0) return std::nullopt;
+            return v;
+        } catch (const std::exception&) {
+            return std::nullopt;
+        }
+    };
+    for (const std::string& spec : specs) {
+        std::string_view rest = spec;
+        while (!rest.empty()) {
+            std::size_t comma = rest.find(',');
+            std::string_view item = rest.substr(0, comma);
+            rest = comma == std::string_view::npos ? std::string_view{} : rest.substr(comma + 1);
+            std::size_t eq = item.find('=');
+            if (eq == std::string_view::npos) {
+                auto v = number(item);
+                if (!v) {
+                    print_usage_error("diff", fmt::format("--tolerance: expected a non-negative "
+                                                          "number or FAP=NUMBER, found '{}'",
+                                                          item));
+                    return std::nullopt;
+                }
+                t.by_fap.fill(*v);
+                continue;
+            }
+            auto fap = fap::find_fap(item.substr(0, eq));
+            auto v = number(item.substr(eq + 1));
+            if (!fap || !v) {
+                print_usage_error(
+                    "diff", fmt::format("--tolerance: expected FAP=NUMBER with a FAP number "
+                                        "1-68 or name and a non-negative number, found '{}'",
+                                        item));
+                return std::nullopt;
+            }
+            t.by_fap[static_cast<std::size_t>(*fap)] = *v;
+        }
+    }
+    return t;
+}
+
+// Reads a stream frame by frame, giving the frame at any index (empty where the file skips
+// one), for indices that never decrease.
+class FrameCursor {
+public:
+    explicit FrameCursor(fap::Reader& reader) : reader_(reader) { advance(); }
+    const fap::Frame& at(std::int64_t index) {
+        while (pending_ && pending_->index < index) advance();
+        if (pending_ && pending_->index == index) return *pending_;
+        empty_.index = index;
+        return empty_;
+    }
+    void drain() {
+        while (pending_) advance();
+    }
+
+private:
+    void advance() { pending_ = reader_.next(); }
+    fap::Reader& reader_;
+    std::optional<fap::Frame> pending_;
+    fap::Frame empty_;
+};
+
+struct FapDifference {
+    double max = 0;
+    double sum_squares = 0;
+    std::int64_t compared = 0;
+    std::int64_t beyond = 0;
+    std::int64_t first_beyond = -1;
+    std::int64_t mask_only_a = 0, mask_only_b = 0;
+    std::int64_t first_mask = -1;
+    double rms() const {
+        return compared > 0 ? std::sqrt(sum_squares / static_cast<double>(compared)) : 0.0;
+    }
+};
+
+double field_difference(const fap::Frame& a, const fap::Frame& b, int fap) {
+    auto d = [](int x, int y) { return std::abs(static_cast<double>(x) - y); };
+    if (fap == fap::kVisemeFap) {
+        const auto &x = a.viseme, &y = b.viseme;
+        return std::max({d(x.select1, y.select1), d(x.select2, y.select2), d(x.blend, y.blend),
+                         d(x.def, y.def)});
+    }
+    if (fap == fap::kExpressionFap) {
+        const auto &x = a.expression, &y = b.expression;
+        return std::max({d(x.select1, y.select1), d(x.intensity1, y.intensity1),
+                         d(x.select2, y.select2), d(x.intensity2, y.intensity2),
+                         d(x.init_face, y.init_face), d(x.def, y.def)});
+    }
+    return std::abs(a.value(fap) - b.value(fap));
+}
+
+int run_diff_command(const std::vector<std::string>& args) {
+    CommandLine cl{
+        "diff", "fapgen diff [options] A B",
+        "Compares two .fap streams frame by frame. A FAP masked on in one stream and off in the "
+        "other is a mask difference, never compared as 0. Version and name differences are "
+        "reported but do not make streams differ. With equal frame rates, frames are compared "
+        "by index; with different rates the streams differ, and each frame of A is compared "
+        "with the frame of B shown at that time (the latest one starting at or before it).\n"
+        "Exit status: 0 equal within tolerance, 1 different, 2 trouble (usage, I/O, a file "
+        "that does not parse)."};
+    std::string a_path, b_path, format_text;
+    std::vector<std::string> tolerance_specs;
+    cl.options.add_options()(
+        "tolerance", po::value(&tolerance_specs)->composing(),
+        "allowed absolute difference in FAP units: N for every FAP, or FAP=N,... per FAP "
+        "(number or name); may be repeated")("quiet,q", "print nothing; only the exit status")(
+        "a", po::value(&a_path), "first stream")("b", po::value(&b_path), "second stream");
+    add_format_option(cl, format_text);
+    cl.positional.add("a", 1).add("b", 1);
+    po::variables_map vm;
+    if (auto exit = parse_command_line(cl, args, vm)) return *exit;
+    auto format = parse_format(cl.command, format_text);
+    auto tolerances = parse_tolerances(tolerance_specs);
+    if (!format || !tolerances) return kExitTrouble;
+    if (a_path.empty() || b_path.empty()) {
+        print_usage_error(cl.command, "expected two files A and B");
+        return kExitTrouble;
+    }
+    const bool quiet = vm.count("quiet") > 0;
+
+    std::array<FapDifference, fap::kFapCount + 1> faps{};
+    std::optional<fap::Header> ha, hb;
+    std::int64_t compared_frames = 0;
+    try {
+        InputFile in_a(a_path), in_b(b_path);
+        fap::Reader ra(in_a.stream(), in_a.display_name());
+        fap::Reader rb(in_b.stream(), in_b.display_name());
+        ha = ra.header();
+        hb = rb.header();
+        FrameCursor ca(ra), cb(rb);
+        const bool same_rate = ha->frame_rate == hb->frame_rate;
+        // Frames of A are the reference positions; with equal rates, also every frame of B.
+        std::int64_t positions =
+            same_rate ? std::max(ha->frame_count, hb->frame_count) : ha->frame_count;
+        const fap::Frame none;
+        for (std::int64_t i = 0; i < positions; ++i) {
+            std::int64_t j = i;
+            if (!same_rate) {
+                // Latest frame of B at or before A's frame time i / fps_a (small epsilon: the
+                // times of both streams are exact multiples of their frame periods).
+                j = static_cast<std::int64_t>(
+                    std::floor(static_cast<double>(i) * hb->frame_rate / ha->frame_rate + 1e-9));
+                if (j >= hb->frame_count) break;
+            }
+            const fap::Frame& fa = i < ha->frame_count ? ca.at(i) : none;
+            const fap::Frame& fb = j < hb->frame_count ? cb.at(j) : none;
+            ++compared_frames;
+            for (int fap = 1; fap <= fap::kFapCount; ++fap) {
+                FapDifference& d = faps[static_cast<std::size_t>(fap)];
+                const bool on_a = fa.mask.test(fap), on_b = fb.mask.test(fap);
+                if (on_a != on_b) {
+                    (on_a ? d.mask_only_a : d.mask_only_b)++;
+                    if (d.first_mask < 0) d.first_mask = i;
+                    continue;
+                }
+                if (!on_a) continue;
+                const double diff = field_difference(fa, fb, fap);
+                d.max = std::max(d.max, diff);
+                d.sum_squares += diff * diff;
+                ++d.compared;
+                if (diff > tolerances->by_fap[static_cast<std::size_t>(fap)]) {
+                    ++d.beyond;
+                    if (d.first_beyond < 0) d.first_beyond = i;
+                }
+            }
+        }
+        ca.drain(); // a malformed tail is trouble even past the compared range
+        cb.drain();
+    } catch (const Error& e) {
+        if (!quiet) fmt::print(stderr, "{}\n", e.diagnostic());
+        return kExitTrouble;
+    }
+
+    const bool rate_differs = ha->frame_rate != hb->frame_rate;
+    const bool count_differs = ha->frame_count != hb->frame_count;
+    bool values_differ = false, masks_differ = false;
+    for (const FapDifference& d : faps) {
+        values_differ = values_differ || d.beyond > 0;
+        masks_differ = masks_differ || d.mask_only_a + d.mask_only_b > 0;
+    }
+    const bool equal = !rate_differs && !count_differs && !values_differ && !masks_differ;
+    if (quiet) return equal ? kExitOk : kExitFailed;
+
+    if (*format == ReportFormat::json) {
+        JsonWriter j;
+        j.begin_object().key("equal").value(equal);
+        j.key("a");
+        write_header_json(j, *ha);
+        j.key("b");
+        write_header_json(j, *hb);
+        j.key("header_differences").begin_array();
+        auto header_diff = [&](std::string_view field, const std::string& x, const std::string& y,
+                               bool counts) {
+            if (x == y) return;
+            j.begin_object().key("field").value(field).key("a").value(x).key("b").value(y);
+            j.key("counts").value(counts).end_object();
+        };
+        header_diff("version", ha->version, hb->version, false);
+        header_diff("name", ha->name, hb->name, false);
+        header_diff("frame_rate", fmt::format("{}", ha->frame_rate),
+                    fmt::format("{}", hb->frame_rate), true);
+        header_diff("frame_count", fmt::format("{}", ha->frame_count),
+                    fmt::format("{}", hb->frame_count), true);
+        j.end_array();
+        j.key("frames_compared").value(compared_frames);
+        j.key("values").begin_array();
+        for (int fap = 1; fap <= fap::kFapCount; ++fap) {
+            const FapDifference& d = faps[static_cast<std::size_t>(fap)];
+            if (d.compared == 0 || d.max == 0) continue;
+            j.begin_object().key("fap").value(fap).key("name").value(fap::fap_info(fap).name);
+            j.key("max").value(d.max).key("rms").value(d.rms());
+            j.key("tolerance").value(tolerances->by_fap[static_cast<std::size_t>(fap)]);
+            j.key("frames_beyond_tolerance").value(d.beyond);
+            j.key("first_frame_beyond");
+            if (d.first_beyond >= 0)
+                j.value(d.first_beyond);
+            else
+                j.null();
+            j.end_object();
+        }
+        j.end_array().key("masks").begin_array();
+        for (int fap = 1; fap <= fap::kFapCount; ++fap) {
+            const FapDifference& d = faps[static_cast<std::size_t>(fap)];
+            if (d.mask_only_a + d.mask_only_b == 0) continue;
+            j.begin_object().key("fap").value(fap).key("name").value(fap::fap_info(fap).name);
+            j.key("frames_only_in_a").value(d.mask_only_a);
+            j.key("frames_only_in_b").value(d.mask_only_b);
+            j.key("first_frame").value(d.first_mask).end_object();
+        }
+        j.end_array().end_object();
+        fmt::print("{}", j.str());
+        return equal ? kExitOk : kExitFailed;
+    }
+
+    if (ha->version != hb->version)
+        fmt::print("version: {} vs {} (does not count)\n", ha->version, hb->version);
+    if (ha->name != hb->name)
+        fmt::print("name: '{}' vs '{}' (does not count)\n", ha->name, hb->name);
+    if (rate_differs)
+        fmt::print("frame rate: {} vs {} fps (B compared at A's frame times)\n", ha->frame_rate,
+                   hb->frame_rate);
+    if (count_differs)
+        fmt::print("frame count: {} vs {}\n", ha->frame_count, hb->frame_count);
+    for (int fap = 1; fap <= fap::kFapCount; ++fap) {
+        const FapDifference& d = faps[static_cast<std::size_t>(fap)];
+        const fap::FapInfo& info = fap::fap_info(fap);
+        if (d.compared > 0 && d.max > 0) {
+            const double tol = tolerances->by_fap[static_cast<std::size_t>(fap)];
+            fmt::print("FAP {} {}: max {:g}, RMS {:.4g} {} over {} frames; ", fap, info.name,
+                       d.max, d.rms(), fap::unit_info(info.unit).key, d.compared);
+            if (d.beyond > 0)
+                fmt::print("{} beyond tolerance {:g}, first at frame {}\n", d.beyond, tol,
+                           d.first_beyond);
+            else
+                fmt::print("within tolerance {:g}\n", tol);
+        }
+        if (d.mask_only_a + d.mask_only_b > 0)
+            fmt::print("mask of FAP {} {}: on only in A in {} frames, only in B in {}; first at "
+                       "frame {}\n",
+                       fap, info.name, d.mask_only_a, d.mask_only_b, d.first_mask);
+    }
+    fmt::print("{}\n", equal ? "streams are equal" : "streams differ");
+    return equal ? kExitOk : kExitFailed;
+}
+
+} // namespace
+
+int run_validate(const std::vector<std::string>& args) { return run_validate_command(args); }
+int run_info(const std::vector<std::string>& args) { return run_info_command(args); }
+int run_convert(const std::vector<std::string>& args) { return run_convert_command(args); }
+int run_diff(const std::vector<std::string>& args) { return run_diff_command(args); }
+
+} // namespace fapgen::cli
