@@ -1,0 +1,34 @@
+# Conformance suite: hand-written streams with their expected outcome, one CTest per case.
+#   fap/valid/NAME.fap    + NAME.expect: "valid", then one "SEVERITY CODE LINE:COL" per diagnostic
+#   fap/invalid/NAME.fap  + NAME.expect: "error CODE LINE:COL"
+# Every valid case is also converted, and the result must validate strictly for every player
+# and diff equal to the original.
+file(GLOB fap_cases CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fap/valid/*.fap
+                                      ${CMAKE_CURRENT_SOURCE_DIR}/fap/invalid/*.fap)
+foreach(case ${fap_cases})
+  get_filename_component(name ${case} NAME_WE)
+  get_filename_component(dir ${case} DIRECTORY)
+  get_filename_component(kind ${dir} NAME)
+  add_test(NAME conformance.fap.${kind}.${name}
+           COMMAND ${CMAKE_COMMAND} -DFAPGEN=$<TARGET_FILE:fapgen> -DCASE=${case}
+                   -DEXPECT=${dir}/${name}.expect -DWORK=${CMAKE_CURRENT_BINARY_DIR}/work
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/run_fap_case.cmake)
+endforeach()
+
+# The same checks over the third-party corpus, when it is beside the repository.
+if(EXISTS ${FAPGEN_CORPUS_DIR})
+  file(GLOB corpus_files ${FAPGEN_CORPUS_DIR}/*/*.fap)
+  foreach(file ${corpus_files})
+    get_filename_component(name ${file} NAME_WE)
+    get_filename_component(dir ${file} DIRECTORY)
+    get_filename_component(player ${dir} NAME)
+    add_test(NAME conformance.corpus.${player}.${name}
+             COMMAND ${CMAKE_COMMAND} -DFAPGEN=$<TARGET_FILE:fapgen> -DCASE=${file}
+                     -DWORK=${CMAKE_CURRENT_BINARY_DIR}/work -P
+                     ${CMAKE_CURRENT_SOURCE_DIR}/run_fap_case.cmake)
+  endforeach()
+endif()
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/synth/CMakeLists.txt)
+  add_subdirectory(synth)
+endif()

@@ -1,0 +1,8 @@
+# A project outside fapgen that uses the installed package, as a user's would.
+cmake_minimum_required(VERSION 3.20)
+project(fapgen_consumer LANGUAGES CXX)
+
+find_package(fapgen 0.1 REQUIRED)
+
+add_executable(consumer main.cpp)
+target_link_libraries(consumer PRIVATE fapgen::fap fapgen::synth)
