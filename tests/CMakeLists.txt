@@ -7,6 +7,7 @@ set(FAPGEN_CORPUS_DIR "${PROJECT_SOURCE_DIR}/../shared/fap-corpus" CACHE PATH
 
 add_subdirectory(fap)
 add_subdirectory(synth)
+add_subdirectory(bench)
 foreach(area timing readings)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
