@@ -1,0 +1,106 @@
+// Timing as TTS engines emit it: labelled intervals on an integer time base, read by one reader
+// per format from a table (timing_formats()).
+#pragma once
+
+#include "fapgen/fap/diagnostic.hpp"
+
+#include <cstdint>
+#include <istream>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace fapgen::synth {
+
+// Integer time base: 100 ns ticks (HTK's unit), so that seconds, milliseconds and HTK times
+// convert exactly and hours of speech fit easily in 64 bits.
+using Ticks = std::int64_t;
+inline constexpr Ticks kTicksPerSecond = 10'000'000;
+inline constexpr Ticks kTicksPerMillisecond = 10'000;
+
+// One phone of a syllable, as the timing file gave it.
+struct TimedPhone {
+    Ticks start = 0;
+    Ticks end = 0;
+    std::string label;    // as written, e.g. "aai3", "t", "AY1"
+    SourceLocation where; // where the phone was read
+};
+
+// What the original system's one-syllable-per-line list carries besides times (SPEC §2;
+// docs/timing-formats.md, "syllable-list").
+struct SyllableAnnotation {
+    bool starts_word = false; // pw_boundary: this syllable begins a prosodic word
+    int tone = 0;
+    bool stressed = false;
+    double pleasure = 0;
+    double arousal = 0;
+    double dominance = 0;     // read and validated; the model does not use it
+};
+
+// One labelled interval of a timing file.
+struct TimedSegment {
+    Ticks start = 0;
+    Ticks end = 0;
+    std::string label;       // as written: a syllable, a phone, or a silence label
+    SourceLocation where;    // where the segment was read, for messages; the column is the
+                             // label's, which messages about pairing point at
+    std::string source_line; // the line as read, for carets (may be empty)
+    // Timing part (issue 4): the phones of a syllable grouped from phone-level timing, kept for
+    // lip sync; and the annotation of formats that carry their own (the original system's list).
+    std::vector<TimedPhone> phones;
+    std::optional<SyllableAnnotation> annotation;
+};
+
+enum class SegmentLevel { syllable, phone, word };
+
+struct Timing {
+    std::string format;  // key of the reader that produced it, e.g. "audacity"
+    SegmentLevel level = SegmentLevel::syllable;
+    std::vector<TimedSegment> segments; // in time order, silences included
+};
+
+// Silence labels shared by the formats: sil, sp, pau, _, and the empty label.
+bool is_silence_label(std::string_view label);
+
+// Settings of the readers; the defaults suit speech.
+struct TimingOptions {
+    std::string tier;                                 // TextGrid --tier; empty picks a default
+    Ticks longest_segment = 5 * kTicksPerSecond;      // a non-silent segment longer is an error
+    Ticks shortest_segment = kTicksPerMillisecond;    // a non-silent segment shorter is an error
+    Ticks shortest_listed_syllable = 20 * kTicksPerMillisecond; // syllable-list `dur`
+};
+
+struct TimingFormat {
+    std::string_view key;         // as given to --timing-format
+    std::string_view description; // for help text
+    std::string_view unit;        // named in messages about implausible times
+    // Whether the start of a file (its first few KiB) looks like this format.
+    bool (*detect)(std::string_view head);
+    // Reads a whole file; throws fapgen::Error with the file, line and column on bad input,
+    // including implausible times (check_plausible_timing).
+    Timing (*read)(std::istream& in, const std::string& file_name, const TimingOptions& options);
+};
+
+std::span<const TimingFormat> timing_formats();
+const TimingFormat* find_timing_format(std::string_view key);
+// The first format whose detect() accepts `head`, in table order; nullptr when none does.
+const TimingFormat* detect_timing_format(std::string_view head);
+// "audacity, htk, textgrid, ..." for help and messages.
+std::string timing_format_keys();
+
+// Reads a timing file: the format is `forced_format` (--timing-format) or detected from the
+// content, and a note "detected timing format X" goes to `notes`. Throws fapgen::Error for an
+// unknown forced format, undetectable content, and anything the reader rejects.
+Timing read_timing(std::istream& in, const std::string& file_name,
+                   std::optional<std::string_view> forced_format, const TimingOptions& options = {},
+                   const DiagnosticSink& notes = {});
+
+// Rejects what no real timing looks like: backward, overlapping or out-of-order intervals, and
+// non-silent segments too long or too short for `unit` (the message says which unit was assumed
+// and which one the numbers would fit). Every reader calls it; public for readers elsewhere.
+void check_plausible_timing(const Timing& timing, std::string_view unit,
+                            const TimingOptions& options);
+
+} // namespace fapgen::synth

@@ -1,0 +1,37 @@
+// The readers behind timing_formats(), one pair of functions per format.
+#pragma once
+
+#include "fapgen/synth/timing.hpp"
+
+namespace fapgen::synth {
+
+// Written by synth (issue 3); timing_formats.cpp adapts it to TimingOptions.
+bool detect_audacity(std::string_view head);
+Timing read_audacity(std::istream& in, const std::string& file_name);
+
+bool detect_textgrid(std::string_view head);
+Timing read_textgrid(std::istream& in, const std::string& file_name, const TimingOptions& options);
+
+bool detect_polly(std::string_view head);
+Timing read_polly(std::istream& in, const std::string& file_name, const TimingOptions& options);
+
+bool detect_syllable_list(std::string_view head);
+Timing read_syllable_list(std::istream& in, const std::string& file_name,
+                          const TimingOptions& options);
+
+bool detect_marytts(std::string_view head);
+Timing read_marytts(std::istream& in, const std::string& file_name, const TimingOptions& options);
+
+bool detect_festival(std::string_view head);
+Timing read_festival(std::istream& in, const std::string& file_name, const TimingOptions& options);
+
+bool detect_flite(std::string_view head);
+Timing read_flite(std::istream& in, const std::string& file_name, const TimingOptions& options);
+
+bool detect_htk(std::string_view head);
+Timing read_htk(std::istream& in, const std::string& file_name, const TimingOptions& options);
+
+bool detect_pho(std::string_view head);
+Timing read_pho(std::istream& in, const std::string& file_name, const TimingOptions& options);
+
+} // namespace fapgen::synth

@@ -1,0 +1,132 @@
+// Each reader's errors: wrong unit, overlap, non-monotonic, truncated, each at FILE:LINE:COL.
+#include "timing_test_support.hpp"
+
+#include <gtest/gtest.h>
+
+namespace fapgen::synth::testing {
+namespace {
+
+struct BadFile {
+    const char* name;   // names the test
+    const char* format; // forced, so that the reader under test sees the file
+    const char* content;
+    const char* located; // "FILE:LINE:COL: error: "
+    const char* says;    // part of the message
+};
+
+class ReaderError : public ::testing::TestWithParam<BadFile> {};
+
+TEST_P(ReaderError, IsLocatedAndSaysWhatWasSeen) {
+    const BadFile& bad = GetParam();
+    std::string file = std::string(bad.name) + ".in";
+    std::string rendered =
+        error_of([&] { read_text(bad.content, file, std::string_view(bad.format)); });
+    ASSERT_FALSE(rendered.empty()) << "no error";
+    EXPECT_EQ(rendered.rfind(file + ":" + bad.located, 0), 0u) << rendered;
+    EXPECT_NE(rendered.find(bad.says), std::string::npos) << rendered;
+}
+
+const char* const kTg =
+    "File type = \"ooTextFile\"\nObject class = \"TextGrid\"\n\n0\n1\n<exists>\n1\n"
+    "\"IntervalTier\"\n\"syl\"\n0\n1\n";
+
+std::string tg(const char* intervals) {
+    return std::string(kTg) + intervals;
+}
+const std::string kTgSeconds = tg("2\n0\n0.4\n\"taai3\"\n0.4\n1\n\"ping4\"\n");
+const std::string kTgMs = tg("2\n0\n400\n\"taai3\"\n400\n1000\n\"ping4\"\n");
+const std::string kTgOverlap = tg("2\n0\n0.5\n\"taai3\"\n0.4\n1\n\"ping4\"\n");
+const std::string kTgBackward = tg("2\n0\n0.5\n\"taai3\"\n0.5\n0.3\n\"ping4\"\n");
+const std::string kTgTruncated = tg("3\n0\n0.4\n\"taai3\"\n0.4\n1\n\"ping4\"\n");
+
+INSTANTIATE_TEST_SUITE_P(
+    Timing, ReaderError,
+    ::testing::Values(
+        // HTK: integer 100 ns
+        BadFile{"htk_seconds", "htk", "0 3000000 sil\n0.3 0.51 taai3\n",
+                "2:1: error: ", "seconds? HTK times are integers of 100 ns"},
+        BadFile{"htk_ms", "htk", "0 300 sil\n300 510 taai3\n",
+                "2:9: error: ", "as milliseconds it would last 0.21 s"},
+        BadFile{"htk_overlap", "htk", "0 3000000 a\n2000000 5100000 taai3\n",
+                "2:17: error: ", "overlapping"},
+        BadFile{"htk_backward", "htk", "0 3000000 a\n3000000 2000000 taai3\n",
+                "2:17: error: ", "backward"},
+        BadFile{"htk_order", "htk", "3000000 5000000 a\n0 2000000 taai3\n",
+                "2:11: error: ", "time order"},
+        BadFile{"htk_truncated", "htk", "0 3000000 sil\n3000000 51",
+                "2:11: error: ", "expected a label after the end time, found the end of the line"},
+        BadFile{"htk_too_long", "htk", "0 300000000 taai3\n",
+                "1:13: error: ", "expected 'taai3' to last at most 5 s, found 30 s"},
+        // TextGrid: seconds
+        BadFile{"tg_ms", "textgrid", kTgMs.c_str(),
+                "15:1: error: ", "times read as seconds; as milliseconds it would last 0.4 s"},
+        BadFile{"tg_overlap", "textgrid", kTgOverlap.c_str(), "18:1: error: ", "overlapping"},
+        BadFile{"tg_backward", "textgrid", kTgBackward.c_str(), "18:1: error: ", "backward"},
+        BadFile{"tg_truncated", "textgrid", kTgTruncated.c_str(), "18:8: error: ",
+                "expected the xmin of interval 3 of 3 in tier \"syl\", found the end of the file"},
+        // MBROLA: milliseconds
+        BadFile{"pho_seconds", "pho", "_ 0.3\nt 0.08\n",
+                "2:1: error: ", "as seconds it would last 0.08 s"},
+        BadFile{"pho_truncated", "pho", "_ 300\nt 80 50\n",
+                "2:8: error: ", "expected the pitch in Hz after the position 50%"},
+        BadFile{"pho_too_long", "pho", "aa 300000\n", "1:1: error: ", "at most 5 s, found 300 s"},
+        // Festival xlabel: seconds, end times
+        BadFile{"festival_ms", "festival", "#\n300 100 pau\n510 100 t\n",
+                "3:9: error: ", "as milliseconds it would last 0.21 s"},
+        BadFile{"festival_order", "festival", "#\n0.3 100 pau\n0.2 100 t\n",
+                "3:1: error: ", "expected end times in order"},
+        BadFile{"festival_no_header", "festival", "separator ;\nnfields 1\n", "2:10: error: ",
+                "expected the line '#' that ends the xlabel header, found the end of the file"},
+        BadFile{"festival_truncated", "festival", "#\n0.3 100 pau\n0.5 10",
+                "3:7: error: ", "expected a label after the colour field"},
+        // MaryTTS: seconds, end times
+        BadFile{"marytts_order", "marytts", "#\n0.3 125 _\n0.25 125 t\n",
+                "3:1: error: ", "expected end times in order"},
+        BadFile{"marytts_truncated", "marytts", "#\n0.3 125 _\n0.5",
+                "3:4: error: ", "expected the colour field"},
+        BadFile{"marytts_ms", "marytts", "#\n300 125 _\n510 125 t\n",
+                "3:9: error: ", "as milliseconds"},
+        // flite: seconds, end times
+        BadFile{"flite_order", "flite", "pau:0.3 t:0.2\n",
+                "1:11: error: ", "expected end times in order"},
+        BadFile{"flite_truncated", "flite", "pau:0.3 t:", "1:11: error: ",
+                "expected the end time of 't' in seconds after ':', found nothing"},
+        BadFile{"flite_ms", "flite", "pau:300 t:510\n", "1:9: error: ", "as milliseconds"},
+        // Polly: milliseconds
+        BadFile{"polly_seconds", "polly",
+                "{\"time\":0.3,\"type\":\"word\",\"start\":0,\"end\":1,\"value\":\"a\"}\n",
+                "1:9: error: ", "seconds? Polly writes milliseconds"},
+        BadFile{"polly_order", "polly",
+                "{\"time\":300,\"type\":\"word\",\"value\":\"a\"}\n"
+                "{\"time\":200,\"type\":\"word\",\"value\":\"b\"}\n",
+                "2:1: error: ", "expected speech marks in time order, found 200 ms after 300 ms"},
+        BadFile{
+            "polly_truncated", "polly",
+            "{\"time\":300,\"type\":\"word\",\"value\":\"a\"}\n{\"time\":400,\"ty",
+            "2:16: error: ", "expected the closing '\"' of the string, found the end of the line"},
+        BadFile{"polly_overlong", "polly",
+                "{\"time\":0,\"type\":\"word\",\"value\":\"a\"}\n"
+                "{\"time\":9000,\"type\":\"word\",\"value\":\"b\"}\n"
+                "{\"time\":9100,\"type\":\"viseme\",\"value\":\"sil\"}\n",
+                "1:34: error: ", "expected 'a' to last at most 5 s, found 9 s"},
+        // the original system's list: milliseconds
+        BadFile{"list_frames", "syllable-list", "taai 0 5 1 3 0 0 0.5 0\n",
+                "1:8: error: ", "if these are frames at 25 fps it would be 200 ms"},
+        BadFile{"list_truncated", "syllable-list", "taai 0 210 1 3 0 0 0.5 0\nping 0 230 0 4 0",
+                "2:17: error: ", "found the end of the line after 6 (missing P)"},
+        BadFile{"list_pa_range", "syllable-list", "taai 0 210 1 3 0 0 1.5 0\n",
+                "1:20: error: ", "expected A as a number in [0, 1], found '1.5'"},
+        BadFile{"list_pw_mismatch", "syllable-list",
+                "taai 0 210 1 3 0 0 0.5 0\nping 0 230 0 4 0 1 0.5 0\n", "2:18: error: ",
+                "expected P 0 as on the first syllable of this prosodic word (line 1)"},
+        BadFile{"list_first_boundary", "syllable-list", "taai 0 210 0 3 0 0 0.5 0\n",
+                "1:12: error: ", "expected pw_boundary 1 on the first syllable"},
+        BadFile{"list_too_long", "syllable-list", "taai 0 21000 1 3 0 0 0.5 0\n",
+                "1:1: error: ", "expected 'taai3' to last at most 5 s, found 21 s"},
+        // Audacity (synth's reader) gets the shared plausibility checks too
+        BadFile{"audacity_ms", "audacity", "0\t300\tsil\n300\t510\ttaai3\n",
+                "2:9: error: ", "as milliseconds it would last 0.21 s"}),
+    [](const auto& test) { return std::string(test.param.name); });
+
+} // namespace
+} // namespace fapgen::synth::testing

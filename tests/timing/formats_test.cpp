@@ -1,0 +1,174 @@
+// Each reader on the example's timing written in its format (tests/timing/data/vp.*): the same
+// segments as the Audacity labels of examples/victoria-peak.txt, and detection of each format.
+#include "timing_test_support.hpp"
+
+#include <gtest/gtest.h>
+
+namespace fapgen::synth::testing {
+namespace {
+
+Timing reference() {
+    std::ifstream in(std::string(FAPGEN_EXAMPLES) + "/victoria-peak.txt");
+    return read_timing(in, "victoria-peak.txt", std::string_view("audacity"));
+}
+
+Timing speech_only_reference() {
+    return read_file("vp-speech.txt", std::string_view("audacity"));
+}
+
+struct Sample {
+    const char* file;
+    const char* format;
+    bool has_trailing_silence; // Polly marks and the syllable list end with the last syllable
+};
+
+class EachFormat : public ::testing::TestWithParam<Sample> {};
+
+TEST_P(EachFormat, DetectsItsFormatAndSaysSo) {
+    std::string note;
+    Timing t = read_file(GetParam().file, std::nullopt, {}, &note);
+    EXPECT_EQ(t.format, GetParam().format);
+    EXPECT_NE(note.find(std::string("'") + GetParam().format + "'"), std::string::npos) << note;
+}
+
+TEST_P(EachFormat, GivesTheSameSegmentsAsTheAudacityLabels) {
+    Timing t = read_file(GetParam().file, std::string_view(GetParam().format));
+    if (GetParam().has_trailing_silence) {
+        EXPECT_EQ(spans(t), spans(reference()));
+    } else {
+        // Leading silence is implied by the first time; pauses are explicit.
+        EXPECT_EQ(spans(t, false), spans(speech_only_reference(), false));
+        EXPECT_EQ(t.segments.back().end, speech_only_reference().segments.back().end);
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Timing, EachFormat,
+    ::testing::Values(Sample{"vp.lab", "htk", true}, Sample{"vp.TextGrid", "textgrid", true},
+                      Sample{"vp-short.TextGrid", "textgrid", true}, Sample{"vp.pho", "pho", true},
+                      Sample{"vp.segs", "festival", true}, Sample{"vp.marytts", "marytts", true},
+                      Sample{"vp.psdur", "flite", true}, Sample{"vp.marks", "polly", false},
+                      Sample{"vp.list", "syllable-list", false},
+                      Sample{"vp-speech.txt", "audacity", false}),
+    [](const auto& test) {
+        std::string name = test.param.file;
+        for (char& c : name)
+            if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+        return name;
+    });
+
+TEST(Textgrid, DefaultTierIsSyllableLikeThenPhoneLikeThenFirst) {
+    EXPECT_EQ(read_file("vp.TextGrid").level, SegmentLevel::syllable);       // "syllables"
+    EXPECT_EQ(read_file("vp-short.TextGrid").level, SegmentLevel::syllable); // "syllable", 2nd
+    Timing phones = read_file("vp-phones.TextGrid"); // "words" and "phones": phones
+    EXPECT_EQ(phones.level, SegmentLevel::phone);
+    EXPECT_EQ(phones.segments[1].label, "t");
+}
+
+TEST(Textgrid, TierOptionPicksATier) {
+    TimingOptions options;
+    options.tier = "phones";
+    Timing t = read_file("vp.TextGrid", std::nullopt, options);
+    EXPECT_EQ(spans(t), spans(read_file("vp-phones.lab")));
+    options.tier = "nope";
+    EXPECT_NE(error_of([&] { read_file("vp.TextGrid", std::nullopt, options); })
+                  .find("vp.TextGrid:1:1: error: expected a tier named \"nope\" (--tier), found "
+                        "\"syllables\", \"phones\""),
+              std::string::npos);
+}
+
+TEST(Textgrid, ReadsUtf16AsPraatWritesIt) {
+    std::string utf8 = "File type = \"ooTextFile\"\nObject class = \"TextGrid\"\n\n0\n0.5\n"
+                       "<exists>\n1\n\"IntervalTier\"\n\"音節\"\n0\n0.5\n1\n0\n0.5\n\"太\"\n";
+    std::string utf16 = "\xFF\xFE";
+    for (std::size_t i = 0; i < utf8.size();) { // enough UTF-8 decoding for this text
+        auto c = static_cast<unsigned char>(utf8[i]);
+        unsigned cp = c;
+        std::size_t n = 1;
+        if (c >= 0xE0) cp = c & 0x0F, n = 3;
+        for (std::size_t k = 1; k < n; ++k)
+            cp = cp << 6 | (utf8[i + k] & 0x3F);
+        utf16 += static_cast<char>(cp & 0xFF);
+        utf16 += static_cast<char>(cp >> 8);
+        i += n;
+    }
+    Timing t = read_text(utf16, "u16.TextGrid");
+    ASSERT_EQ(t.segments.size(), 1u);
+    EXPECT_EQ(t.segments[0].label, "太");
+    EXPECT_EQ(t.segments[0].end, kTicksPerSecond / 2);
+}
+
+TEST(Htk, FullContextLabelsStandForTheirPhone) {
+    Timing t = read_text("0 3000000 x^x-sil+t=aai@1_1/A:0\n"
+                         "3000000 4000000 x^sil-t+aai=p@1_2/A:0\n",
+                         "hts.lab");
+    EXPECT_EQ(t.format, "htk");
+    EXPECT_EQ(t.level, SegmentLevel::phone);
+    EXPECT_EQ(t.segments[1].label, "t");
+    EXPECT_EQ(t.segments[1].where.column, 23u); // the phone inside the label
+}
+
+TEST(Pho, DurationsAccumulateAndCommentsAreSkipped) {
+    Timing t =
+        read_text("; a comment\n_ 50\nt 80 0 120 ; t\naai 120.5 50 130 100 110\n#\n", "a.pho");
+    EXPECT_EQ(t.format, "pho");
+    EXPECT_EQ(
+        spans(t),
+        (std::vector<Span>{{0, 500000, "sil"}, {500000, 1300000, "t"}, {1300000, 2505000, "aai"}}));
+}
+
+TEST(Polly, VisemesOnlyGivePhonesAndPausesEndWords) {
+    Timing visemes = read_text("{\"time\":0,\"type\":\"viseme\",\"value\":\"p\"}\n"
+                               "{\"time\":100,\"type\":\"viseme\",\"value\":\"a\"}\n"
+                               "{\"time\":250,\"type\":\"viseme\",\"value\":\"sil\"}\n",
+                               "v.marks");
+    EXPECT_EQ(visemes.level, SegmentLevel::phone);
+    EXPECT_EQ(spans(visemes), (std::vector<Span>{{0, 1000000, "p"}, {1000000, 2500000, "a"}}));
+    Timing words = read_file("vp.marks");
+    EXPECT_EQ(words.level, SegmentLevel::word);
+    ASSERT_EQ(words.segments[0].phones.size(), 2u); // the visemes of the word, for the lips
+    EXPECT_EQ(words.segments[0].phones[1].label, "a");
+    EXPECT_EQ(words.segments[0].phones[1].end, words.segments[0].end);
+}
+
+TEST(Polly, LastMarkWithoutSilenceEndsAfterTheMedianGap) {
+    Timing t = read_text("{\"time\":0,\"type\":\"word\",\"start\":0,\"end\":1,\"value\":\"a\"}\n"
+                         "{\"time\":200,\"type\":\"word\",\"start\":2,\"end\":3,\"value\":\"b\"}\n"
+                         "{\"time\":500,\"type\":\"word\",\"start\":4,\"end\":5,\"value\":\"c\"}\n",
+                         "w.marks");
+    EXPECT_EQ(t.segments.back().end, 500 * kTicksPerMillisecond + 300 * kTicksPerMillisecond);
+}
+
+TEST(SyllableList, CarriesTheAnnotation) {
+    Timing t = read_file("vp.list");
+    EXPECT_EQ(t.format, "syllable-list");
+    const TimedSegment& taai = t.segments[1]; // after the leading pause
+    EXPECT_EQ(taai.label, "taai3");
+    ASSERT_TRUE(taai.annotation);
+    EXPECT_TRUE(taai.annotation->starts_word);
+    EXPECT_EQ(taai.annotation->tone, 3);
+    EXPECT_EQ(taai.annotation->arousal, 0.5);
+    std::size_t words = 0, stressed = 0;
+    for (const TimedSegment& s : t.segments)
+        if (s.annotation) {
+            words += s.annotation->starts_word;
+            stressed += s.annotation->stressed;
+        }
+    EXPECT_EQ(words, 8u);
+    EXPECT_EQ(stressed, 1u);
+}
+
+TEST(Detection, ForcedFormatOverridesAndUnknownNamesAreErrors) {
+    EXPECT_EQ(read_file("vp.segs", std::string_view("marytts")).format, "marytts");
+    EXPECT_NE(error_of([] {
+                  read_file("vp.lab", std::string_view("wav"));
+              }).find("vp.lab: error: expected a timing format among textgrid, polly"),
+              std::string::npos);
+    EXPECT_NE(error_of([] {
+                  read_text("hello world\n", "x.txt");
+              }).find("x.txt:1:1: error: expected a timing file in one of the formats"),
+              std::string::npos);
+}
+
+} // namespace
+} // namespace fapgen::synth::testing
