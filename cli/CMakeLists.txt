@@ -12,3 +12,5 @@ fapgen_target_defaults(fapgen)
 if(FAPGEN_INSTALL)
   install(TARGETS fapgen EXPORT fapgenTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()
+
+add_subdirectory(speak) # fapgen-speak: GPL-3 (links libespeak-ng), built when it is found

@@ -1,0 +1,26 @@
+# fapgen-speak piped into fapgen synth, for real, with espeak-ng (cli/speak/).
+if(NOT TARGET fapgen-speak)
+  message(STATUS "fapgen: fapgen-speak is not built; its integration tests are skipped")
+  return()
+endif()
+find_program(FAPGEN_SOX sox)
+if(NOT FAPGEN_SOX)
+  message(STATUS "fapgen: sox not found (apt-get install sox); fapgen-speak's tests are skipped")
+  return()
+endif()
+
+set(example "${PROJECT_SOURCE_DIR}/examples/victoria-peak.pw")
+set(text_only "${PROJECT_SOURCE_DIR}/tests/readings/victoria-peak-text.pw")
+# Cantonese on the example as written; Mandarin on its text, read through Unihan's kMandarin.
+foreach(case "yue;${example};audacity" "yue;${example};textgrid" "cmn;${text_only};audacity"
+             "cmn;${text_only};textgrid")
+  list(GET case 0 lang)
+  list(GET case 1 pw)
+  list(GET case 2 format)
+  add_test(NAME speak.pipe_${lang}_${format}
+           COMMAND ${CMAKE_COMMAND} -DSPEAK=$<TARGET_FILE:fapgen-speak>
+                   -DFAPGEN=$<TARGET_FILE:fapgen> -DSOX=${FAPGEN_SOX} -DLANG=${lang}
+                   -DPW=${pw} -DFORMAT=${format}
+                   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/pipe_${lang}_${format}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/speak_pipe.cmake)
+endforeach()
