@@ -100,16 +100,33 @@ execute_process(COMMAND ${FAPGEN} convert ${CASE} -o ${converted} RESULT_VARIABL
 if(NOT status EQUAL 0)
   fail("fapgen convert exited ${status}: ${convert_notes}")
 endif()
-execute_process(COMMAND ${FAPGEN} validate --strict --target all ${converted}
-                RESULT_VARIABLE status ERROR_VARIABLE warnings)
-if(NOT status EQUAL 0 OR NOT warnings STREQUAL "")
-  fail("the converted stream is not clean for every player:\n${warnings}")
+# No layout of FAPs 1 and 2 suits every player (see fap::WriteOptions): a stream that animates
+# them converts to the standard 4 + 6 field layout, which must be clean for the players that read
+# it, and its one remaining diagnostic is that layout's high-level-fap warning.
+set(players all)
+set(allowed_diagnostics 0)
+if(found MATCHES "high-level-")
+  set(players xface greta visage)
+  set(allowed_diagnostics 1)
 endif()
-execute_process(COMMAND ${FAPGEN} validate --strict --format json ${converted}
+foreach(player ${players})
+  execute_process(COMMAND ${FAPGEN} validate --strict --target ${player} ${converted}
+                  RESULT_VARIABLE status ERROR_VARIABLE warnings)
+  if(NOT status EQUAL 0 OR NOT warnings STREQUAL "")
+    fail("the converted stream is not clean for ${player}:\n${warnings}")
+  endif()
+endforeach()
+execute_process(COMMAND ${FAPGEN} validate --format json ${converted}
                 OUTPUT_VARIABLE json RESULT_VARIABLE status)
 string(JSON n LENGTH "${json}" files 0 diagnostics)
-if(NOT status EQUAL 0 OR NOT n EQUAL 0)
+if(NOT status EQUAL 0 OR NOT n EQUAL allowed_diagnostics)
   fail("the converted stream is not in the most compatible form: ${json}")
+endif()
+if(allowed_diagnostics EQUAL 1)
+  string(JSON code GET "${json}" files 0 diagnostics 0 code)
+  if(NOT code STREQUAL "high-level-fap")
+    fail("the converted stream is not in the most compatible form: ${json}")
+  endif()
 endif()
 # Decimal values are rounded to integers on the way, so they may move by half a unit.
 set(tolerance 0)

@@ -83,9 +83,17 @@ bool is_integer_syntax(std::string_view s) {
     return true;
 }
 
+// Drops one leading '+'; a second sign after it ("+-5", "++5") leaves nothing to parse.
+std::string_view without_plus(std::string_view s) {
+    if (s.empty() || s.front() != '+') return s;
+    s.remove_prefix(1);
+    if (!s.empty() && (s.front() == '+' || s.front() == '-')) return {};
+    return s;
+}
+
 std::optional<double> parse_number(std::string_view s) {
-    if (!s.empty() && s.front() == '+') s.remove_prefix(1);
-    if (s.empty() || s.front() == '+') return std::nullopt;
+    s = without_plus(s);
+    if (s.empty()) return std::nullopt;
     double value = 0;
     auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), value);
     if (ec != std::errc{} || end != s.data() + s.size() || !std::isfinite(value))
@@ -94,7 +102,7 @@ std::optional<double> parse_number(std::string_view s) {
 }
 
 std::optional<std::int64_t> parse_integer(std::string_view s) {
-    if (!s.empty() && s.front() == '+') s.remove_prefix(1);
+    s = without_plus(s);
     std::int64_t value = 0;
     auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), value);
     if (ec != std::errc{} || end != s.data() + s.size() || s.empty()) return std::nullopt;
@@ -136,6 +144,7 @@ struct Reader::Impl {
     bool ended_without_newline = false;
     std::size_t header_line = 0;
     std::size_t skip = 0; // bytes at the start of `line` that are not content (a byte-order mark)
+    bool byte_order_mark = false; // the file starts with one
 
     std::int64_t index_base = 0;       // 1 when the file numbers frames from 1
     std::int64_t previous_index = -1;  // last frame read
@@ -199,7 +208,18 @@ struct Reader::Impl {
             line.pop_back();
             deviate(Deviation::crlf, line.size() + 1);
         }
+        if (line_number == 1 && line.starts_with("\xEF\xBB\xBF")) {
+            byte_order_mark = true;
+            deviate(Deviation::byte_order_mark, 1, 3);
+        }
         return true;
+    }
+
+    // The current line without the byte-order mark that may open the file.
+    std::string_view content() const {
+        std::string_view view(line);
+        if (line_number == 1 && byte_order_mark) view.remove_prefix(3);
+        return view;
     }
 
     std::vector<Token> tokenize() {
@@ -243,11 +263,11 @@ struct Reader::Impl {
     // Next line that carries content, skipping (and reporting) comments and blank lines.
     bool next_content_line() {
         while (read_line()) {
-            if (is_blank(line)) {
+            if (is_blank(content())) {
                 deviate(Deviation::blank_line, 1);
                 continue;
             }
-            if (is_comment(line)) {
+            if (is_comment(content())) {
                 deviate(header_line == 0 ? Deviation::comment_before_header
                                          : Deviation::comment_after_header,
                         1);
@@ -278,10 +298,7 @@ struct Reader::Impl {
                  "blank lines");
         }
         header_line = line_number;
-        if (line.starts_with("\xEF\xBB\xBF")) {
-            deviate(Deviation::byte_order_mark, 1, 3);
-            skip = 3;
-        }
+        skip = line.size() - content().size(); // past a byte-order mark
         std::vector<Token> t = tokenize();
         skip = 0;
         if (t.size() < 4)
@@ -396,6 +413,11 @@ struct Reader::Impl {
             fail(number.column, number.text.size(), "frame-order",
                  fmt::format("expected a frame number after {} (line {}), found {}",
                              previous_index + index_base, previous_line, *n));
+        if (header.frame_count == 0)
+            fail(number.column, number.text.size(), "frame-beyond-count",
+                 fmt::format("expected no frame, as the header (line {}) announces 0 frames, "
+                             "found frame {}",
+                             header_line, *n));
         if (index >= header.frame_count)
             fail(number.column, number.text.size(), "frame-beyond-count",
                  fmt::format("expected at most frame {}, as the header (line {}) announces {}, "

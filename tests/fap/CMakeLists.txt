@@ -1,0 +1,18 @@
+# Unit, corpus and property tests of the FAP format layer (fapgen::fap), plus the CLI's
+# JsonWriter, which has no library target of its own.
+add_executable(fap_tests
+  corpus_test.cpp
+  json_test.cpp
+  output_test.cpp
+  property_test.cpp
+  reader_test.cpp
+  streaming_test.cpp
+  support.cpp
+  table_test.cpp
+  writer_test.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/../../cli/json.cpp)
+target_include_directories(fap_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../../cli)
+target_link_libraries(fap_tests PRIVATE fapgen::fap GTest::gtest_main)
+target_compile_definitions(fap_tests PRIVATE FAPGEN_CORPUS_DIR="${FAPGEN_CORPUS_DIR}")
+fapgen_target_defaults(fap_tests)
+gtest_discover_tests(fap_tests TEST_PREFIX "fap." DISCOVERY_TIMEOUT 30)

@@ -1,0 +1,184 @@
+// The writer: the exact bytes of the most compatible form, and what it changes to reach it.
+#include "support.hpp"
+
+#include <gtest/gtest.h>
+#include <sstream>
+
+namespace fapgen::fap {
+namespace {
+
+using test::mask_line;
+using test::read_text;
+using test::write_text;
+
+Header header(std::int64_t frames, std::string name = "test", double fps = 25) {
+    Header h;
+    h.name = std::move(name);
+    h.frame_rate = fps;
+    h.frame_count = frames;
+    return h;
+}
+
+Frame head_frame(std::int64_t index, double jaw, double pitch) {
+    Frame f;
+    f.index = index;
+    f.animate(3, jaw);
+    f.animate(kHeadPitchFap, pitch);
+    return f;
+}
+
+Frame high_level_frame(std::int64_t index) {
+    Frame f;
+    f.index = index;
+    f.mask.set(kVisemeFap);
+    f.viseme = {4, 10, 63, 1};
+    f.mask.set(kExpressionFap);
+    f.expression = {1, 40, 2, 20, 1, 0};
+    f.animate(kHeadPitchFap, -7716);
+    return f;
+}
+
+TEST(Writer, MostCompatibleFormExactBytes) {
+    const std::string text =
+        write_text(header(2, "clean"), {head_frame(0, 120, -7716), head_frame(1, 140, -7000)});
+    const std::string expected = "2.1 clean 25 2\n" + mask_line({3, 48}) + "\n0 120 -7716\n" +
+                                 mask_line({3, 48}) + "\n1 140 -7000\n";
+    EXPECT_EQ(text, expected);
+    // 68 single-spaced tokens: 135 bytes.
+    EXPECT_EQ(mask_line({}).size(), 135u);
+}
+
+TEST(Writer, EmptyStreamIsTheHeaderAlone) {
+    EXPECT_EQ(write_text(header(0, "empty"), {}), "2.1 empty 25 0\n");
+}
+
+TEST(Writer, FrameRateWrittenWithoutNeedlessDecimals) {
+    EXPECT_EQ(write_text(header(0, "a", 30), {}), "2.1 a 30 0\n");
+    EXPECT_EQ(write_text(header(0, "a", 29.97), {}), "2.1 a 29.97 0\n");
+    EXPECT_EQ(write_text(header(0, "a", 0.5), {}), "2.1 a 0.5 0\n");
+}
+
+TEST(Writer, OutputReadsBackWithoutAnyDiagnostic) {
+    std::vector<Frame> frames;
+    for (int i = 0; i < 50; ++i)
+        frames.push_back(head_frame(i, i * 3, -100 * i));
+    const auto r = read_text(write_text(header(50), frames));
+    EXPECT_TRUE(r.diagnostics.empty()) << r.diagnostics.front().message;
+    ASSERT_EQ(r.frames.size(), 50u);
+    for (int i = 0; i < 50; ++i)
+        EXPECT_TRUE(test::same_animation(r.frames[i], frames[i]));
+}
+
+TEST(Writer, IsDeterministic) {
+    std::vector<Frame> frames{high_level_frame(0), head_frame(2, 1.5, -3.25)};
+    const std::string a = write_text(header(4), frames);
+    const std::string b = write_text(header(4), frames);
+    EXPECT_EQ(a, b);
+}
+
+TEST(Writer, FillsGapsWithEmptyFrames) {
+    WriteReport report;
+    const std::string text =
+        write_text(header(5), {head_frame(0, 1, 2), head_frame(3, 4, 5)}, {}, &report);
+    const std::string m = mask_line({3, 48});
+    const std::string none = mask_line({});
+    EXPECT_EQ(text, "2.1 test 25 5\n" + m + "\n0 1 2\n" + none + "\n1\n" + none + "\n2\n" + m +
+                        "\n3 4 5\n" + none + "\n4\n");
+    EXPECT_EQ(report.frames_filled, 3);
+}
+
+TEST(Writer, RoundsDecimalsToTheNearestInteger) {
+    Frame f;
+    f.animate(3, 1.5);
+    f.animate(4, -1.5);
+    f.animate(5, 2.4);
+    f.animate(6, -2.6);
+    f.animate(7, 7.0);
+    WriteReport report;
+    const std::string text = write_text(header(1), {f}, {}, &report);
+    EXPECT_EQ(text, "2.1 test 25 1\n" + mask_line({3, 4, 5, 6, 7}) + "\n0 2 -2 2 -3 7\n");
+    EXPECT_EQ(report.values_rounded, 4);
+}
+
+TEST(Writer, HighLevelFapsInTheStandardLayoutByDefault) {
+    WriteReport report;
+    const std::string text = write_text(header(1), {high_level_frame(0)}, {}, &report);
+    EXPECT_EQ(text,
+              "2.1 test 25 1\n" + mask_line({1, 2, 48}) + "\n0 4 10 63 1 1 40 2 20 1 0 -7716\n");
+    EXPECT_EQ(report.high_level_dropped, 0);
+    EXPECT_EQ(report.high_level_narrowed, 0);
+    // Xface, Greta and visage read this layout: a single target keeps it.
+    for (Player p : {Player::xface, Player::greta, Player::visage})
+        EXPECT_EQ(write_text(header(1), {high_level_frame(0)}, {p, false}), text);
+}
+
+TEST(Writer, OneTokenHighLevelFapsForVrengAndGretaJava) {
+    for (Player p : {Player::vreng, Player::greta_java}) {
+        WriteReport report;
+        const std::string text = write_text(header(1), {high_level_frame(0)}, {p, false}, &report);
+        EXPECT_EQ(text, "2.1 test 25 1\n" + mask_line({1, 2, 48}) + "\n0 4 1 -7716\n");
+        EXPECT_EQ(report.high_level_narrowed, 1);
+        const auto r = read_text(text);
+        EXPECT_EQ(test::codes(r.diagnostics), std::vector<std::string>{"high-level-one-token"});
+        EXPECT_EQ(r.frames.at(0).viseme.select1, 4);
+        EXPECT_EQ(r.frames.at(0).expression.select1, 1);
+    }
+}
+
+TEST(Writer, AllPlayersMasksHighLevelFapsOff) {
+    WriteReport report;
+    std::vector<Frame> frames{high_level_frame(0), head_frame(1, 5, 6)};
+    const std::string text = write_text(header(2), frames, {std::nullopt, true}, &report);
+    EXPECT_EQ(text, "2.1 test 25 2\n" + mask_line({48}) + "\n0 -7716\n" + mask_line({3, 48}) +
+                        "\n1 5 6\n");
+    EXPECT_EQ(report.high_level_dropped, 1);
+    EXPECT_TRUE(read_text(text).diagnostics.empty());
+}
+
+TEST(Writer, SanitisesTheNameAndVersion) {
+    Header h = header(0, "AU Interpolation_1111.fap");
+    h.version = "2.0";
+    WriteReport report;
+    EXPECT_EQ(write_text(h, {}, {}, &report), "2.1 AU_Interpolation_1111.fap 25 0\n");
+    EXPECT_TRUE(report.name_changed);
+    EXPECT_TRUE(report.version_changed);
+
+    EXPECT_EQ(compatible_name("a\tb c\rd"), "a_b_c_d");
+    EXPECT_EQ(compatible_name(""), "fapgen");
+    EXPECT_EQ(compatible_name("C:\\Users\\x\\TempFile"), "C:\\Users\\x\\TempFile");
+
+    write_text(header(0, "plain"), {}, {}, &report);
+    EXPECT_FALSE(report.name_changed);
+    EXPECT_FALSE(report.version_changed);
+}
+
+TEST(Writer, HeaderReportsWhatIsWritten) {
+    std::ostringstream out;
+    Header h = header(3, "two words");
+    h.version = "2.2";
+    Writer writer(out, h);
+    EXPECT_EQ(writer.header().name, "two_words");
+    EXPECT_EQ(writer.header().version, "2.1");
+    EXPECT_EQ(writer.header().frame_count, 3);
+}
+
+TEST(Writer, RejectsFramesOutOfOrderOrBeyondTheCount) {
+    std::ostringstream out;
+    Writer writer(out, header(3));
+    writer.write(head_frame(1, 0, 0));
+    EXPECT_THROW(writer.write(head_frame(1, 0, 0)), std::invalid_argument);
+    EXPECT_THROW(writer.write(head_frame(0, 0, 0)), std::invalid_argument);
+    EXPECT_THROW(writer.write(head_frame(3, 0, 0)), std::invalid_argument);
+    writer.finish();
+    EXPECT_THROW(writer.write(head_frame(2, 0, 0)), std::logic_error);
+}
+
+TEST(Writer, FinishThrowsWhenTheStreamFails) {
+    std::ostringstream out;
+    Writer writer(out, header(2));
+    out.setstate(std::ios::badbit);
+    EXPECT_THROW(writer.finish(), std::runtime_error);
+}
+
+} // namespace
+} // namespace fapgen::fap
