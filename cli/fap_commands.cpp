@@ -1,12 +1,11 @@
 // fapgen validate | info | convert | diff: the commands that rest on the format layer alone.
 #include "command.hpp"
-#include "input.hpp"
-#include "json.hpp"
-#include "options.hpp"
-
 #include "fapgen/fap/output.hpp"
 #include "fapgen/fap/reader.hpp"
 #include "fapgen/fap/writer.hpp"
+#include "input.hpp"
+#include "json.hpp"
+#include "options.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -30,7 +29,8 @@ struct Target {
 
 std::string target_choices() {
     std::string out;
-    for (const fap::PlayerInfo& p : fap::player_table()) out += std::string(p.key) + "|";
+    for (const fap::PlayerInfo& p : fap::player_table())
+        out += std::string(p.key) + "|";
     return out + "all";
 }
 
@@ -110,7 +110,8 @@ Validation validate_file(const std::string& path, const Target& target) {
         try {
             fap::Reader reader(input.stream(), input.display_name(), sink);
             v.header = reader.header();
-            while (auto frame = reader.next()) ++v.frames_present;
+            while (auto frame = reader.next())
+                ++v.frames_present;
             for (const Diagnostic& d : seen) {
                 const fap::DeviationInfo* info = deviation_by_key(d.code);
                 if (info && !concerns(*info, target)) continue;
@@ -140,11 +141,11 @@ int run_validate_command(const std::vector<std::string>& args) {
     std::string target_text, format_text;
     cl.options.add_options()("strict", "count warnings as failures")(
         "target", po::value(&target_text),
-        fmt::format("report only what these players would fail on: {}", target_choices())
-            .c_str())("quiet,q", "print nothing but errors")(
+        fmt::format("report only what these players would fail on: {}", target_choices()).c_str())(
+        "quiet,q", "print nothing but errors")(
         "verbose,v", "also print notes: departures from the most compatible form that no "
-                     "known player fails on")(
-        "file", po::value(&files)->multitoken(), "files to check ('-' is standard input)");
+                     "known player fails on")("file", po::value(&files)->multitoken(),
+                                              "files to check ('-' is standard input)");
     add_format_option(cl, format_text);
     cl.positional.add("file", -1);
     po::variables_map vm;
@@ -188,7 +189,8 @@ int run_validate_command(const std::vector<std::string>& args) {
             }
             j.end_array();
             j.key("occurrences").begin_array();
-            for (std::size_t c : v.counts) j.value(c);
+            for (std::size_t c : v.counts)
+                j.value(c);
             j.end_array().end_object();
             continue;
         }
@@ -206,10 +208,10 @@ int run_validate_command(const std::vector<std::string>& args) {
         if (v.error) fmt::print(stderr, "{}\n", *v.error);
         if (!quiet)
             fmt::print("{}: {}{}\n", v.file, valid ? "valid" : "invalid",
-                       v.warnings > 0 ? fmt::format(" ({} warning{}{})", v.warnings,
-                                                    v.warnings == 1 ? "" : "s",
-                                                    strict ? ", --strict" : "")
-                                      : "");
+                       v.warnings > 0
+                           ? fmt::format(" ({} warning{}{})", v.warnings,
+                                         v.warnings == 1 ? "" : "s", strict ? ", --strict" : "")
+                           : "");
     }
     j.end_array().key("valid").value(!any_invalid && !any_trouble).end_object();
     if (*format == ReportFormat::json) fmt::print("{}", j.str());
@@ -310,7 +312,8 @@ int run_info_command(const std::vector<std::string>& args) {
     fmt::print("frames:      {} ({} present in the file)\n", header->frame_count, present);
     fmt::print("duration:    {:.3f} s\n", header->duration_seconds());
     std::size_t shown = 0;
-    for (const ValueStats& s : stats) shown += s.frames > 0 ? 1 : 0;
+    for (const ValueStats& s : stats)
+        shown += s.frames > 0 ? 1 : 0;
     fmt::print("FAPs:        {} animated\n", shown);
     if (shown == 0) return kExitOk;
     fmt::print("\n  {:>3}  {:<22} {:<5} {:>7} {:>10} {:>10} {:>10}   {}\n", "FAP", "name", "unit",
@@ -337,10 +340,11 @@ int run_convert_command(const std::vector<std::string>& args) {
     CommandLine cl{"convert", "fapgen convert [options] IN [-o OUT]",
                    "Rewrites any readable .fap dialect in the most compatible form: version 2.1, "
                    "a one-token name, no comments, 68-token masks, single spaces, LF, integers, "
-                   "every frame present and numbered from 0. Values are kept; decimals are "
-                   "rounded to the nearest integer. With --target, writes the form that player "
-                   "needs (vreng and greta-java read FAPs 1 and 2 as one token; 'all' masks FAPs "
-                   "1 and 2 off). The output file is complete or not written at all."};
+                   "every frame present and numbered from 0, FAPs 1 and 2 masked off. Values are "
+                   "kept; decimals are rounded to the nearest integer. With --target, writes the "
+                   "form that player needs: FAPs 1 and 2 kept as 4 and 6 fields for xface, greta "
+                   "and visage, as one token each for vreng and greta-java ('all' is the "
+                   "default form). The output file is complete or not written at all."};
     std::string in_path, out_path, target_text;
     cl.options.add_options()("output,o", po::value(&out_path)->default_value("-"),
                              "output file ('-' is standard output)")(
@@ -365,9 +369,9 @@ int run_convert_command(const std::vector<std::string>& args) {
             if (verbose) fmt::print(stderr, "{}\n", d);
         });
         fap::OutputFile output(out_path);
-        fap::Writer writer(output.stream(), reader.header(),
-                           fap::WriteOptions{target->player, target->all});
-        while (auto frame = reader.next()) writer.write(*frame);
+        fap::Writer writer(output.stream(), reader.header(), fap::WriteOptions{target->player});
+        while (auto frame = reader.next())
+            writer.write(*frame);
         report = writer.finish();
         output.commit();
     } catch (const Error& e) {
@@ -376,7 +380,8 @@ int run_convert_command(const std::vector<std::string>& args) {
     }
     const std::string& in = input.display_name();
     if (report.version_changed) fmt::print(stderr, "{}: note: version written as 2.1\n", in);
-    if (report.name_changed) fmt::print(stderr, "{}: note: spaces in the name written as '_'\n", in);
+    if (report.name_changed)
+        fmt::print(stderr, "{}: note: spaces in the name written as '_'\n", in);
     if (report.frames_filled > 0)
         fmt::print(stderr, "{}: note: {} missing frames written with nothing masked\n", in,
                    report.frames_filled);
@@ -384,8 +389,9 @@ int run_convert_command(const std::vector<std::string>& args) {
         fmt::print(stderr, "{}: note: {} decimal values rounded to integers\n", in,
                    report.values_rounded);
     if (report.high_level_dropped > 0)
-        fmt::print(stderr, "{}: note: FAPs 1 and 2 masked off in {} frames (no layout suits "
-                   "every player)\n",
+        fmt::print(stderr,
+                   "{}: note: FAPs 1 and 2 masked off in {} frames: no layout of them "
+                   "suits every player; --target xface, greta or visage keeps them\n",
                    in, report.high_level_dropped);
     if (report.high_level_narrowed > 0)
         fmt::print(stderr, "{}: note: FAPs 1 and 2 written as one token in {} frames\n", in,
@@ -433,10 +439,10 @@ std::optional<Tolerances> parse_tolerances(const std::vector<std::string>& specs
             auto fap = fap::find_fap(item.substr(0, eq));
             auto v = number(item.substr(eq + 1));
             if (!fap || !v) {
-                print_usage_error(
-                    "diff", fmt::format("--tolerance: expected FAP=NUMBER with a FAP number "
-                                        "1-68 or name and a non-negative number, found '{}'",
-                                        item));
+                print_usage_error("diff",
+                                  fmt::format("--tolerance: expected FAP=NUMBER with a FAP number "
+                                              "1-68 or name and a non-negative number, found '{}'",
+                                              item));
                 return std::nullopt;
             }
             t.by_fap[static_cast<std::size_t>(*fap)] = *v;
@@ -451,13 +457,15 @@ class FrameCursor {
 public:
     explicit FrameCursor(fap::Reader& reader) : reader_(reader) { advance(); }
     const fap::Frame& at(std::int64_t index) {
-        while (pending_ && pending_->index < index) advance();
+        while (pending_ && pending_->index < index)
+            advance();
         if (pending_ && pending_->index == index) return *pending_;
         empty_.index = index;
         return empty_;
     }
     void drain() {
-        while (pending_) advance();
+        while (pending_)
+            advance();
     }
 
 private:
@@ -647,15 +655,14 @@ int run_diff_command(const std::vector<std::string>& args) {
     if (rate_differs)
         fmt::print("frame rate: {} vs {} fps (B compared at A's frame times)\n", ha->frame_rate,
                    hb->frame_rate);
-    if (count_differs)
-        fmt::print("frame count: {} vs {}\n", ha->frame_count, hb->frame_count);
+    if (count_differs) fmt::print("frame count: {} vs {}\n", ha->frame_count, hb->frame_count);
     for (int fap = 1; fap <= fap::kFapCount; ++fap) {
         const FapDifference& d = faps[static_cast<std::size_t>(fap)];
         const fap::FapInfo& info = fap::fap_info(fap);
         if (d.compared > 0 && d.max > 0) {
             const double tol = tolerances->by_fap[static_cast<std::size_t>(fap)];
-            fmt::print("FAP {} {}: max {:g}, RMS {:.4g} {} over {} frames; ", fap, info.name,
-                       d.max, d.rms(), fap::unit_info(info.unit).key, d.compared);
+            fmt::print("FAP {} {}: max {:g}, RMS {:.4g} {} over {} frames; ", fap, info.name, d.max,
+                       d.rms(), fap::unit_info(info.unit).key, d.compared);
             if (d.beyond > 0)
                 fmt::print("{} beyond tolerance {:g}, first at frame {}\n", d.beyond, tol,
                            d.first_beyond);
@@ -673,9 +680,17 @@ int run_diff_command(const std::vector<std::string>& args) {
 
 } // namespace
 
-int run_validate(const std::vector<std::string>& args) { return run_validate_command(args); }
-int run_info(const std::vector<std::string>& args) { return run_info_command(args); }
-int run_convert(const std::vector<std::string>& args) { return run_convert_command(args); }
-int run_diff(const std::vector<std::string>& args) { return run_diff_command(args); }
+int run_validate(const std::vector<std::string>& args) {
+    return run_validate_command(args);
+}
+int run_info(const std::vector<std::string>& args) {
+    return run_info_command(args);
+}
+int run_convert(const std::vector<std::string>& args) {
+    return run_convert_command(args);
+}
+int run_diff(const std::vector<std::string>& args) {
+    return run_diff_command(args);
+}
 
 } // namespace fapgen::cli

@@ -22,13 +22,16 @@ constexpr std::array<Command, 7> kCommands{{
 
 void print_help() {
     fmt::print("Usage: fapgen COMMAND [options] [args]\n\nCommands:\n");
-    for (const Command& c : kCommands) fmt::print("  {:<10} {}\n", c.name, c.summary);
+    for (const Command& c : kCommands)
+        fmt::print("  {:<10} {}\n", c.name, c.summary);
     fmt::print("\n'fapgen COMMAND --help' describes a command's options.\n");
 }
 
 } // namespace
 
-std::span<const Command> command_table() { return kCommands; }
+std::span<const Command> command_table() {
+    return kCommands;
+}
 
 } // namespace fapgen::cli
 

@@ -16,9 +16,9 @@ struct CommandLine {
                 std::string_view about_text)
         : command(command_name), usage(usage_line), about(about_text) {}
 
-    std::string_view command;  // "validate"
-    std::string_view usage;    // "fapgen validate [options] FILE..."
-    std::string_view about;    // one paragraph shown by --help
+    std::string_view command; // "validate"
+    std::string_view usage;   // "fapgen validate [options] FILE..."
+    std::string_view about;   // one paragraph shown by --help
     po::options_description options{"Options"};
     po::positional_options_description positional;
 };

@@ -93,40 +93,47 @@ if(NOT expect_valid)
   return()
 endif()
 
-# A valid stream converts to one that every player reads, with the same animation.
-set(converted ${WORK}/${case_name}.converted.fap)
-execute_process(COMMAND ${FAPGEN} convert ${CASE} -o ${converted} RESULT_VARIABLE status
-                ERROR_VARIABLE convert_notes)
-if(NOT status EQUAL 0)
-  fail("fapgen convert exited ${status}: ${convert_notes}")
-endif()
-# No layout of FAPs 1 and 2 suits every player (see fap::WriteOptions): a stream that animates
-# them converts to the standard 4 + 6 field layout, which must be clean for the players that read
-# it, and its one remaining diagnostic is that layout's high-level-fap warning.
-set(players all)
-set(allowed_diagnostics 0)
-if(found MATCHES "high-level-")
-  set(players xface greta visage)
-  set(allowed_diagnostics 1)
-endif()
-foreach(player ${players})
-  execute_process(COMMAND ${FAPGEN} validate --strict --target ${player} ${converted}
-                  RESULT_VARIABLE status ERROR_VARIABLE warnings)
-  if(NOT status EQUAL 0 OR NOT warnings STREQUAL "")
-    fail("the converted stream is not clean for ${player}:\n${warnings}")
+# A valid stream converts to the most compatible form: clean for every player, with no
+# diagnostic at all.
+function(convert_and_check converted target)
+  set(target_option "")
+  if(target)
+    set(target_option --target ${target})
   endif()
-endforeach()
-execute_process(COMMAND ${FAPGEN} validate --format json ${converted}
+  execute_process(COMMAND ${FAPGEN} convert ${CASE} ${target_option} -o ${converted}
+                  RESULT_VARIABLE status ERROR_VARIABLE convert_notes)
+  if(NOT status EQUAL 0)
+    fail("fapgen convert ${target_option} exited ${status}: ${convert_notes}")
+  endif()
+endfunction()
+
+set(converted ${WORK}/${case_name}.converted.fap)
+convert_and_check(${converted} "")
+execute_process(COMMAND ${FAPGEN} validate --strict --target all ${converted}
+                RESULT_VARIABLE status ERROR_VARIABLE warnings)
+if(NOT status EQUAL 0 OR NOT warnings STREQUAL "")
+  fail("the converted stream is not clean for every player:\n${warnings}")
+endif()
+execute_process(COMMAND ${FAPGEN} validate --strict --format json ${converted}
                 OUTPUT_VARIABLE json RESULT_VARIABLE status)
 string(JSON n LENGTH "${json}" files 0 diagnostics)
-if(NOT status EQUAL 0 OR NOT n EQUAL allowed_diagnostics)
+if(NOT status EQUAL 0 OR NOT n EQUAL 0)
   fail("the converted stream is not in the most compatible form: ${json}")
 endif()
-if(allowed_diagnostics EQUAL 1)
-  string(JSON code GET "${json}" files 0 diagnostics 0 code)
-  if(NOT code STREQUAL "high-level-fap")
-    fail("the converted stream is not in the most compatible form: ${json}")
-  endif()
+
+# The animation is unchanged. The most compatible form masks FAPs 1 and 2 off, since no layout
+# of them suits every player; a stream that animates them is compared through the form Xface,
+# Greta and visage read, which keeps them, and which must be clean for those three.
+if(found MATCHES "high-level-")
+  set(converted ${WORK}/${case_name}.converted-xface.fap)
+  convert_and_check(${converted} xface)
+  foreach(player xface greta visage)
+    execute_process(COMMAND ${FAPGEN} validate --strict --target ${player} ${converted}
+                    RESULT_VARIABLE status ERROR_VARIABLE warnings)
+    if(NOT status EQUAL 0 OR NOT warnings STREQUAL "")
+      fail("the stream converted for xface is not clean for ${player}:\n${warnings}")
+    endif()
+  endforeach()
 endif()
 # Decimal values are rounded to integers on the way, so they may move by half a unit.
 set(tolerance 0)

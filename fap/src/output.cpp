@@ -14,9 +14,9 @@ OutputFile::OutputFile(std::string path) : path_(std::move(path)) {
     // The temporary lives beside the destination so that the final rename stays on one file
     // system and is atomic. Standard output gets a temporary too, copied out at commit, so
     // that a failed run prints nothing rather than half a stream.
-    std::string pattern =
-        to_stdout() ? (std::filesystem::temp_directory_path() / "fapgen.XXXXXX").string()
-                    : path_ + ".tmp.XXXXXX";
+    std::string pattern = to_stdout()
+                              ? (std::filesystem::temp_directory_path() / "fapgen.XXXXXX").string()
+                              : path_ + ".tmp.XXXXXX";
     int fd = ::mkstemp(pattern.data());
     if (fd < 0)
         throw std::runtime_error(
@@ -42,7 +42,9 @@ OutputFile::~OutputFile() {
     std::filesystem::remove(temporary_, ignored);
 }
 
-std::ostream& OutputFile::stream() { return file_; }
+std::ostream& OutputFile::stream() {
+    return file_;
+}
 
 void OutputFile::commit() {
     file_.flush();

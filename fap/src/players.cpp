@@ -16,9 +16,13 @@ constexpr std::array<PlayerInfo, 5> kPlayers{{
 
 } // namespace
 
-std::span<const PlayerInfo> player_table() { return kPlayers; }
+std::span<const PlayerInfo> player_table() {
+    return kPlayers;
+}
 
-const PlayerInfo& player_info(Player player) { return kPlayers[static_cast<std::size_t>(player)]; }
+const PlayerInfo& player_info(Player player) {
+    return kPlayers[static_cast<std::size_t>(player)];
+}
 
 std::optional<Player> find_player(std::string_view key) {
     for (const PlayerInfo& info : kPlayers)

@@ -16,45 +16,78 @@ using P = Player;
 constexpr std::array<DeviationInfo, kDeviationCount> kDeviations{{
     {Deviation::byte_order_mark, "byte-order-mark", PlayerSet::all(),
      "a UTF-8 byte-order mark: every known player reads it as part of the version"},
-    {Deviation::comment_before_header, "comment-before-header", {P::greta_java},
+    {Deviation::comment_before_header,
+     "comment-before-header",
+     {P::greta_java},
      "a comment line: Greta Java reads none, and takes it for the header"},
-    {Deviation::comment_after_header, "comment-after-header", {P::xface, P::greta_java},
+    {Deviation::comment_after_header,
+     "comment-after-header",
+     {P::xface, P::greta_java},
      "a comment line after the header: Xface fails to load the file, and Greta Java takes it "
      "for a mask or data line"},
-    {Deviation::blank_line, "blank-line", {P::greta, P::greta_java},
+    {Deviation::blank_line,
+     "blank-line",
+     {P::greta, P::greta_java},
      "a blank line: Greta and Greta Java read lines strictly in pairs and lose the frame "
      "alignment"},
-    {Deviation::crlf, "crlf", {}, "CRLF line endings: every known player reads them, but LF is "
-                                  "the most compatible form"},
-    {Deviation::tab_separator, "tab-separator", {P::vreng},
+    {Deviation::crlf,
+     "crlf",
+     {},
+     "CRLF line endings: every known player reads them, but LF is "
+     "the most compatible form"},
+    {Deviation::tab_separator,
+     "tab-separator",
+     {P::vreng},
      "tab-separated tokens: VREng splits on spaces only and misreads the values"},
-    {Deviation::irregular_spacing, "irregular-spacing", {},
+    {Deviation::irregular_spacing,
+     "irregular-spacing",
+     {},
      "leading, trailing or repeated spaces: every known player reads them, but single spaces are "
      "the most compatible form"},
-    {Deviation::name_with_spaces, "name-with-spaces", {P::xface, P::greta, P::vreng, P::visage},
+    {Deviation::name_with_spaces,
+     "name-with-spaces",
+     {P::xface, P::greta, P::vreng, P::visage},
      "a stream name with spaces: Xface, Greta, VREng and visage read the name as one token and "
      "take its second word for the frame rate"},
-    {Deviation::version_2_0, "version-2.0", {P::greta, P::vreng},
+    {Deviation::version_2_0,
+     "version-2.0",
+     {P::greta, P::vreng},
      "version 2.0: Greta warns, and VREng divides every value of a version 2.0 file by 20"},
-    {Deviation::version_other, "version-other", {P::greta, P::vreng},
+    {Deviation::version_other,
+     "version-other",
+     {P::greta, P::vreng},
      "a version other than 2.0 or 2.1: Greta warns and VREng refuses the file"},
-    {Deviation::mask_69_tokens, "mask-69-tokens", {P::xface, P::visage},
+    {Deviation::mask_69_tokens,
+     "mask-69-tokens",
+     {P::xface, P::visage},
      "69 mask tokens: Xface and visage read one FAP off from here on"},
-    {Deviation::decimal_value, "decimal-value", {P::greta, P::greta_java, P::vreng, P::visage},
+    {Deviation::decimal_value,
+     "decimal-value",
+     {P::greta, P::greta_java, P::vreng, P::visage},
      "a decimal value: Greta, Greta Java, VREng and visage read integers only"},
-    {Deviation::high_level_fap, "high-level-fap", {P::greta_java, P::vreng},
+    {Deviation::high_level_fap,
+     "high-level-fap",
+     {P::greta_java, P::vreng},
      "FAP 1 or 2 with its 4 or 6 fields: Greta Java and VREng read one token per FAP and "
      "misread every later value"},
-    {Deviation::high_level_one_token, "high-level-one-token", {P::xface, P::greta, P::visage},
+    {Deviation::high_level_one_token,
+     "high-level-one-token",
+     {P::xface, P::greta, P::visage},
      "FAP 1 or 2 written as one token: Xface, Greta and visage expect 4 and 6 fields and "
      "misread every later value"},
-    {Deviation::numbered_from_1, "numbered-from-1", {P::xface},
+    {Deviation::numbered_from_1,
+     "numbered-from-1",
+     {P::xface},
      "frames numbered from 1: Xface uses the frame number as an index and writes the last frame "
      "past the end of the stream"},
-    {Deviation::skipped_frames, "skipped-frames", {P::xface, P::greta},
+    {Deviation::skipped_frames,
+     "skipped-frames",
+     {P::xface, P::greta},
      "skipped frames: Greta needs exactly as many frames as the header says, and Xface shows "
      "the missing ones as the neutral face"},
-    {Deviation::no_final_newline, "no-final-newline", {P::greta},
+    {Deviation::no_final_newline,
+     "no-final-newline",
+     {P::greta},
      "no newline at the end of the file: Greta's reader would loop on the last line"},
 }};
 
@@ -73,7 +106,9 @@ struct Token {
     std::size_t column; // 1-based
 };
 
-bool is_space(char c) { return c == ' ' || c == '\t'; }
+bool is_space(char c) {
+    return c == ' ' || c == '\t';
+}
 
 bool is_integer_syntax(std::string_view s) {
     if (!s.empty() && (s.front() == '-' || s.front() == '+')) s.remove_prefix(1);
@@ -125,7 +160,9 @@ std::string plural(std::size_t n, std::string_view one, std::string_view many) {
 
 } // namespace
 
-std::span<const DeviationInfo, kDeviationCount> deviation_table() { return kDeviations; }
+std::span<const DeviationInfo, kDeviationCount> deviation_table() {
+    return kDeviations;
+}
 
 const DeviationInfo& deviation_info(Deviation deviation) {
     return kDeviations[static_cast<std::size_t>(deviation)];
@@ -146,9 +183,9 @@ struct Reader::Impl {
     std::size_t skip = 0; // bytes at the start of `line` that are not content (a byte-order mark)
     bool byte_order_mark = false; // the file starts with one
 
-    std::int64_t index_base = 0;       // 1 when the file numbers frames from 1
-    std::int64_t previous_index = -1;  // last frame read
-    std::size_t previous_line = 0;     // its data line
+    std::int64_t index_base = 0;      // 1 when the file numbers frames from 1
+    std::int64_t previous_index = -1; // last frame read
+    std::size_t previous_line = 0;    // its data line
     bool finished = false;
 
     Impl(std::istream& stream, std::string name, DiagnosticSink s)
@@ -161,8 +198,7 @@ struct Reader::Impl {
         throw error_at(at(column), line, span, std::move(code), std::move(message));
     }
 
-    void deviate(Deviation d, std::size_t column, std::size_t span = 1,
-                 std::string detail = {}) {
+    void deviate(Deviation d, std::size_t column, std::size_t span = 1, std::string detail = {}) {
         DeviationSeen& s = seen[static_cast<std::size_t>(d)];
         if (s.count++ > 0) return; // each deviation is reported once, where first seen
         s.first = at(column);
@@ -242,7 +278,8 @@ struct Reader::Impl {
             }
             if (i == line.size()) break;
             std::size_t begin = i;
-            while (i < line.size() && !is_space(line[i])) ++i;
+            while (i < line.size() && !is_space(line[i]))
+                ++i;
             tokens.push_back({std::string_view(line).substr(begin, i - begin), begin + 1});
         }
         if (irregular) deviate(Deviation::irregular_spacing, irregular_column);
@@ -256,7 +293,8 @@ struct Reader::Impl {
     }
     static bool is_comment(std::string_view s) {
         std::size_t i = 0;
-        while (i < s.size() && is_space(s[i])) ++i;
+        while (i < s.size() && is_space(s[i]))
+            ++i;
         return i < s.size() && s[i] == '#';
     }
 
@@ -326,9 +364,9 @@ struct Reader::Impl {
                  fmt::format("expected a frame rate in frames per second, found {}",
                              quoted(rate.text)));
         if (*fps <= 0 || *fps > 1000)
-            fail(rate.column, rate.text.size(), "header-frame-rate",
-                 fmt::format("expected a frame rate above 0 and at most 1000, found {}",
-                             rate.text));
+            fail(
+                rate.column, rate.text.size(), "header-frame-rate",
+                fmt::format("expected a frame rate above 0 and at most 1000, found {}", rate.text));
         header.frame_rate = *fps;
 
         const Token& count = t.back();
@@ -366,8 +404,8 @@ struct Reader::Impl {
             fail(line.size() + 1, 1, "mask-length",
                  fmt::format("expected a mask of 68 tokens, found {}", t.size()));
         if (t.size() > kFapCount + 1)
-            fail(t[kFapCount + 1].column, line.size() - t[kFapCount + 1].column + 1,
-                 "mask-length", fmt::format("expected a mask of 68 tokens, found {}", t.size()));
+            fail(t[kFapCount + 1].column, line.size() - t[kFapCount + 1].column + 1, "mask-length",
+                 fmt::format("expected a mask of 68 tokens, found {}", t.size()));
         if (t.size() == kFapCount + 1)
             deviate(Deviation::mask_69_tokens, t[kFapCount].column, t[kFapCount].text.size());
         return mask;
@@ -385,12 +423,12 @@ struct Reader::Impl {
         auto v = parse_number(token.text);
         if (!v)
             fail(token.column, token.text.size(), "value",
-                 fmt::format("expected a number for FAP {} ({}), found {}", fap,
-                             fap_info(fap).name, quoted(token.text)));
+                 fmt::format("expected a number for FAP {} ({}), found {}", fap, fap_info(fap).name,
+                             quoted(token.text)));
         if (std::abs(*v) > kMaxValue)
             fail(token.column, token.text.size(), "value-range",
-                 fmt::format("expected a value within +/-2147483647 for FAP {} ({}), found {}",
-                             fap, fap_info(fap).name, token.text));
+                 fmt::format("expected a value within +/-2147483647 for FAP {} ({}), found {}", fap,
+                             fap_info(fap).name, token.text));
         if (!is_integer_syntax(token.text))
             deviate(Deviation::decimal_value, token.column, token.text.size());
         return *v;
@@ -420,12 +458,11 @@ struct Reader::Impl {
                              header_line, *n));
         if (index >= header.frame_count)
             fail(number.column, number.text.size(), "frame-beyond-count",
-                 fmt::format("expected at most frame {}, as the header (line {}) announces {}, "
-                             "found frame {}",
-                             header.frame_count - 1 + index_base, header_line,
-                             plural(static_cast<std::size_t>(header.frame_count), "frame",
-                                    "frames"),
-                             *n));
+                 fmt::format(
+                     "expected at most frame {}, as the header (line {}) announces {}, "
+                     "found frame {}",
+                     header.frame_count - 1 + index_base, header_line,
+                     plural(static_cast<std::size_t>(header.frame_count), "frame", "frames"), *n));
         if (index > previous_index + 1)
             deviate(Deviation::skipped_frames, number.column, number.text.size(),
                     fmt::format("frame {} follows frame {}", *n, previous_index + index_base));
@@ -434,8 +471,7 @@ struct Reader::Impl {
         const std::size_t expected = value_token_count(frame.mask);
         bool one_token = false;
         if (values != expected) {
-            const bool high_level =
-                frame.mask.test(kVisemeFap) || frame.mask.test(kExpressionFap);
+            const bool high_level = frame.mask.test(kVisemeFap) || frame.mask.test(kExpressionFap);
             if (high_level && values == value_token_count(frame.mask, true)) {
                 one_token = true;
                 deviate(Deviation::high_level_one_token, number.column);
@@ -490,16 +526,16 @@ struct Reader::Impl {
             const std::int64_t last = header.frame_count - 1;
             if (previous_index < last) {
                 const std::size_t column = point_at_end();
-                std::string found =
-                    previous_index < 0
-                        ? std::string("no frame")
-                        : fmt::format("the last is frame {}", previous_index + index_base);
+                std::string found = previous_index < 0
+                                        ? std::string("no frame")
+                                        : fmt::format("the end of the file after frame {}",
+                                                      previous_index + index_base);
                 fail(column, 1, "truncated",
-                     fmt::format("expected {} as the header (line {}) announces, found {}: the "
-                                 "file is truncated",
-                                 plural(static_cast<std::size_t>(header.frame_count), "frame",
-                                        "frames"),
-                                 header_line, found));
+                     fmt::format(
+                         "expected {} as the header (line {}) announces, found {}: the "
+                         "file is truncated",
+                         plural(static_cast<std::size_t>(header.frame_count), "frame", "frames"),
+                         header_line, found));
             }
             if (ended_without_newline) {
                 deviate(Deviation::no_final_newline, line.size() + 1);
@@ -528,14 +564,20 @@ Reader::Reader(std::istream& in, std::string file_name, DiagnosticSink sink)
 
 Reader::~Reader() = default;
 
-const Header& Reader::header() const { return impl_->header; }
+const Header& Reader::header() const {
+    return impl_->header;
+}
 
-std::optional<Frame> Reader::next() { return impl_->next(); }
+std::optional<Frame> Reader::next() {
+    return impl_->next();
+}
 
 const std::array<DeviationSeen, kDeviationCount>& Reader::deviations() const {
     return impl_->seen;
 }
 
-const std::string& Reader::file_name() const { return impl_->file; }
+const std::string& Reader::file_name() const {
+    return impl_->file;
+}
 
 } // namespace fapgen::fap

@@ -100,11 +100,17 @@ static_assert(table_is_dense(), "FAP table rows must be numbered 1..68 in order"
 
 } // namespace
 
-std::span<const UnitInfo> unit_table() { return kUnits; }
+std::span<const UnitInfo> unit_table() {
+    return kUnits;
+}
 
-const UnitInfo& unit_info(Unit unit) { return kUnits[static_cast<std::size_t>(unit)]; }
+const UnitInfo& unit_info(Unit unit) {
+    return kUnits[static_cast<std::size_t>(unit)];
+}
 
-std::span<const FapInfo, kFapCount> fap_table() { return kFaps; }
+std::span<const FapInfo, kFapCount> fap_table() {
+    return kFaps;
+}
 
 const FapInfo& fap_info(int number) {
     assert(number >= 1 && number <= kFapCount);

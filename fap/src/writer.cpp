@@ -58,7 +58,7 @@ struct Writer::Impl {
     void emit(const Frame& source) {
         Mask mask = source.mask;
         const bool high_level = mask.test(kVisemeFap) || mask.test(kExpressionFap);
-        if (high_level && options.all_players) {
+        if (high_level && !options.target) {
             mask.set(kVisemeFap, false);
             mask.set(kExpressionFap, false);
             ++report.high_level_dropped;
@@ -106,8 +106,8 @@ struct Writer::Impl {
     void write(const Frame& frame) {
         if (finished) throw std::logic_error("fap::Writer: write after finish");
         if (frame.index < next_index)
-            throw std::invalid_argument(fmt::format(
-                "fap::Writer: frame {} written after frame {}", frame.index, next_index - 1));
+            throw std::invalid_argument(fmt::format("fap::Writer: frame {} written after frame {}",
+                                                    frame.index, next_index - 1));
         if (frame.index >= header.frame_count)
             throw std::invalid_argument(
                 fmt::format("fap::Writer: frame {} beyond the frame count {}", frame.index,
@@ -132,10 +132,16 @@ Writer::Writer(std::ostream& out, Header header, WriteOptions options)
 
 Writer::~Writer() = default;
 
-const Header& Writer::header() const { return impl_->header; }
+const Header& Writer::header() const {
+    return impl_->header;
+}
 
-void Writer::write(const Frame& frame) { impl_->write(frame); }
+void Writer::write(const Frame& frame) {
+    impl_->write(frame);
+}
 
-const WriteReport& Writer::finish() { return impl_->finish(); }
+const WriteReport& Writer::finish() {
+    return impl_->finish();
+}
 
 } // namespace fapgen::fap

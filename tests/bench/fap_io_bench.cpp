@@ -39,7 +39,8 @@ protected:
         if (next_ >= frames_) return traits_type::eof();
         line_.clear();
         line_ += "0 0";
-        for (int fap = 3; fap <= fapgen::fap::kFapCount; ++fap) line_ += " 1";
+        for (int fap = 3; fap <= fapgen::fap::kFapCount; ++fap)
+            line_ += " 1";
         line_ += "\n" + std::to_string(next_);
         for (int fap = 3; fap <= fapgen::fap::kFapCount; ++fap)
             line_ += " " + std::to_string((next_ * 7 + fap * 13) % 2001 - 1000);
@@ -80,7 +81,8 @@ int main(int argc, char** argv) {
         GeneratedStream gen(frames);
         std::istream in(&gen);
         fapgen::fap::Reader reader(in, "bench.fap");
-        while (auto frame = reader.next()) checksum += frame->value(48);
+        while (auto frame = reader.next())
+            checksum += frame->value(48);
     }
     const double reading = seconds_since(start);
     const long rss_after_read = peak_rss_kib();

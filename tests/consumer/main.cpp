@@ -1,9 +1,8 @@
 // Writes a small stream with the installed fapgen library, reads it back, and prints what it
 // read; the test compares that with what was written.
+#include <cstdio>
 #include <fapgen/fap/reader.hpp>
 #include <fapgen/fap/writer.hpp>
-
-#include <cstdio>
 #include <sstream>
 
 int main() {

@@ -198,7 +198,7 @@ TEST(Corpus, ReadWriteReadIsValueIdentical) {
     REQUIRE_CORPUS();
     for (const auto& path : corpus_files()) {
         expect_round_trip(path, {});
-        expect_round_trip(path, {std::nullopt, true});
+        expect_round_trip(path, {Player::xface});
     }
 }
 

@@ -354,7 +354,7 @@ TEST(ReaderErrors, MessagesSayWhatWasExpectedAndFound) {
               "expected no frame, as the header (line 1) announces 0 frames, found frame 0");
     const auto truncated = read_error("2.1 a 25 3\n" + M48 + "\n0 5\n");
     EXPECT_EQ(truncated.message, "expected 3 frames as the header (line 1) announces, found the "
-                                 "last is frame 0: the file is truncated");
+                                 "end of the file after frame 0: the file is truncated");
 }
 
 TEST(ReaderErrors, BinaryTokensAreShownPrintably) {

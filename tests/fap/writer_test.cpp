@@ -100,22 +100,21 @@ TEST(Writer, RoundsDecimalsToTheNearestInteger) {
     EXPECT_EQ(report.values_rounded, 4);
 }
 
-TEST(Writer, HighLevelFapsInTheStandardLayoutByDefault) {
-    WriteReport report;
-    const std::string text = write_text(header(1), {high_level_frame(0)}, {}, &report);
-    EXPECT_EQ(text,
-              "2.1 test 25 1\n" + mask_line({1, 2, 48}) + "\n0 4 10 63 1 1 40 2 20 1 0 -7716\n");
-    EXPECT_EQ(report.high_level_dropped, 0);
-    EXPECT_EQ(report.high_level_narrowed, 0);
-    // Xface, Greta and visage read this layout: a single target keeps it.
-    for (Player p : {Player::xface, Player::greta, Player::visage})
-        EXPECT_EQ(write_text(header(1), {high_level_frame(0)}, {p, false}), text);
+TEST(Writer, HighLevelFapsInTheStandardLayoutForXfaceGretaAndVisage) {
+    for (Player p : {Player::xface, Player::greta, Player::visage}) {
+        WriteReport report;
+        const std::string text = write_text(header(1), {high_level_frame(0)}, {p}, &report);
+        EXPECT_EQ(text, "2.1 test 25 1\n" + mask_line({1, 2, 48}) +
+                            "\n0 4 10 63 1 1 40 2 20 1 0 -7716\n");
+        EXPECT_EQ(report.high_level_dropped, 0);
+        EXPECT_EQ(report.high_level_narrowed, 0);
+    }
 }
 
 TEST(Writer, OneTokenHighLevelFapsForVrengAndGretaJava) {
     for (Player p : {Player::vreng, Player::greta_java}) {
         WriteReport report;
-        const std::string text = write_text(header(1), {high_level_frame(0)}, {p, false}, &report);
+        const std::string text = write_text(header(1), {high_level_frame(0)}, {p}, &report);
         EXPECT_EQ(text, "2.1 test 25 1\n" + mask_line({1, 2, 48}) + "\n0 4 1 -7716\n");
         EXPECT_EQ(report.high_level_narrowed, 1);
         const auto r = read_text(text);
@@ -125,10 +124,10 @@ TEST(Writer, OneTokenHighLevelFapsForVrengAndGretaJava) {
     }
 }
 
-TEST(Writer, AllPlayersMasksHighLevelFapsOff) {
+TEST(Writer, HighLevelFapsMaskedOffByDefault) {
     WriteReport report;
     std::vector<Frame> frames{high_level_frame(0), head_frame(1, 5, 6)};
-    const std::string text = write_text(header(2), frames, {std::nullopt, true}, &report);
+    const std::string text = write_text(header(2), frames, {}, &report);
     EXPECT_EQ(text, "2.1 test 25 2\n" + mask_line({48}) + "\n0 -7716\n" + mask_line({3, 48}) +
                         "\n1 5 6\n");
     EXPECT_EQ(report.high_level_dropped, 1);

@@ -10,9 +10,9 @@
 namespace fapgen {
 
 struct SourceLocation {
-    std::string file;        // as the user named it; "<stdin>" for standard input
-    std::size_t line = 0;    // 1-based; 0 when the problem is not tied to a line
-    std::size_t column = 0;  // 1-based, in bytes; 0 when not tied to a column
+    std::string file;       // as the user named it; "<stdin>" for standard input
+    std::size_t line = 0;   // 1-based; 0 when the problem is not tied to a line
+    std::size_t column = 0; // 1-based, in bytes; 0 when not tied to a column
 };
 
 enum class Severity { note, warning, error };

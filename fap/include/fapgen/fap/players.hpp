@@ -27,7 +27,8 @@ class PlayerSet {
 public:
     constexpr PlayerSet() = default;
     constexpr PlayerSet(std::initializer_list<Player> players) {
-        for (Player p : players) bits_ |= bit(p);
+        for (Player p : players)
+            bits_ |= bit(p);
     }
     static constexpr PlayerSet all() {
         return {Player::xface, Player::greta, Player::greta_java, Player::vreng, Player::visage};

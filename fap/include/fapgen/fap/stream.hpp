@@ -13,7 +13,7 @@ namespace fapgen::fap {
 struct Header {
     std::string version = "2.1"; // kept as written ("2.0", "2.1", ...)
     std::string name = "fapgen";
-    double frame_rate = 25.0;    // frames per second, in (0, 1000]
+    double frame_rate = 25.0; // frames per second, in (0, 1000]
     std::int64_t frame_count = 0;
 
     double duration_seconds() const { return static_cast<double>(frame_count) / frame_rate; }

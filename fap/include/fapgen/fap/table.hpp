@@ -29,13 +29,13 @@ std::span<const UnitInfo> unit_table();
 const UnitInfo& unit_info(Unit unit);
 
 struct FapInfo {
-    int number;                 // 1..68
-    std::string_view name;      // e.g. "head_pitch"
-    Unit unit;                  // Unit::none for the high-level FAPs 1 and 2
-    bool bidirectional;         // B (true) or U (false); false for FAPs 1 and 2
-    std::string_view positive;  // direction of positive motion, empty for FAPs 1 and 2
-    int group;                  // FAP group 1..10
-    int quantiser_step;         // step used by FBA coders
+    int number;                // 1..68
+    std::string_view name;     // e.g. "head_pitch"
+    Unit unit;                 // Unit::none for the high-level FAPs 1 and 2
+    bool bidirectional;        // B (true) or U (false); false for FAPs 1 and 2
+    std::string_view positive; // direction of positive motion, empty for FAPs 1 and 2
+    int group;                 // FAP group 1..10
+    int quantiser_step;        // step used by FBA coders
 };
 
 std::span<const FapInfo, kFapCount> fap_table();

@@ -13,12 +13,11 @@
 namespace fapgen::fap {
 
 struct WriteOptions {
-    // Without a target, the writer emits the form every known player reads, keeping FAPs 1
-    // and 2 in the standard layout (4 and 6 tokens). A single target player adapts that: VREng
-    // and Greta Java read FAPs 1 and 2 as one token each. With `all_players`, FAPs 1 and 2 are
-    // masked off, since no layout of them satisfies every player.
+    // Without a target, the writer emits the form every known player reads: FAPs 1 and 2 are
+    // masked off, since no layout of them satisfies every player. Targeting one player keeps
+    // them in the layout it reads: 4 and 6 fields for Xface, Greta and visage, one token each
+    // for VREng and Greta Java.
     std::optional<Player> target;
-    bool all_players = false;
 };
 
 // What a write had to change to reach the requested form.
