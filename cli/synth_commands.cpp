@@ -1,0 +1,537 @@
+// fapgen synth | analyze | model: the head-movement model of Zhang, Wu, Meng and Cai.
+#include "command.hpp"
+#include "fapgen/fap/output.hpp"
+#include "fapgen/fap/reader.hpp"
+#include "fapgen/fap/writer.hpp"
+#include "fapgen/synth/analysis.hpp"
+#include "fapgen/synth/annotation.hpp"
+#include "fapgen/synth/model.hpp"
+#include "fapgen/synth/pipeline.hpp"
+#include "fapgen/synth/timing.hpp"
+#include "fapgen/synth/timing_input.hpp" // timing formats (issue 4)
+#include "input.hpp"
+#include "json.hpp"
+#include "options.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <fmt/format.h>
+#include <iostream>
+#include <iterator>
+#include <sstream>
+
+namespace fapgen::cli {
+namespace {
+
+using namespace fapgen::synth;
+
+// -------------------------------------------------------------------------- shared options
+
+template <class Table>
+std::string choices(const Table& table) {
+    std::string out;
+    for (const auto& row : table)
+        out += (out.empty() ? "" : "|") + std::string(row.key);
+    return out;
+}
+
+std::string head_mode_help() {
+    std::string out = "head movement: " + choices(head_mode_table());
+    for (const HeadModeInfo& m : head_mode_table())
+        out += fmt::format("\n  {:<9} {}", m.key, m.description);
+    return out;
+}
+
+std::string language_help() {
+    std::string out = "language of the syllables: " + choices(language_table());
+    for (const LanguageInfo& l : language_table())
+        out += fmt::format("\n  {}  {}, {} tones {}", l.key, l.name, l.romanisation, l.tones);
+    return out;
+}
+
+// The options synth and analyze share: where the PWs and their times come from.
+struct UtteranceOptions {
+    std::string pw_path, timing_path, timing_format = "auto", lang = "yue", model_path;
+    std::string tier; // timing formats (issue 4): TextGrid tier
+    void add(CommandLine& cl) {
+        cl.options.add_options()("pw", po::value(&pw_path),
+                                 "prosodic-word annotation (.pw, see docs/pw-format.md)")(
+            "timing", po::value(&timing_path),
+            "syllable timing ('-' is standard input); without it every syllable lasts "
+            "timing.nominal_syllable (0.2 s)")(
+            "timing-format", po::value(&timing_format)->default_value("auto"),
+            ("timing format: auto (detected) or one of " + timing_format_keys()).c_str())(
+            "tier", po::value(&tier),
+            "TextGrid tier to read (default: a syllable-like tier, else a phone-like one, else "
+            "the first interval tier)")("lang", po::value(&lang)->default_value("yue"),
+                                        language_help().c_str())(
+            "model", po::value(&model_path),
+            "model settings file (INI, as `fapgen model` prints them)");
+    }
+};
+
+// Finds where a model-file key is set, for messages: its line and the column of its value.
+struct KeyPlace {
+    std::size_t line = 0, column = 1;
+    std::string text;
+};
+
+KeyPlace find_key_line(const std::string& content, std::string_view key) {
+    std::istringstream in(content);
+    std::string line, section;
+    std::size_t number = 0;
+    while (std::getline(in, line)) {
+        ++number;
+        if (!line.empty() && line.back() == '\r') line.pop_back();
+        std::size_t first = line.find_first_not_of(" \t");
+        if (first == std::string::npos || line[first] == '#') continue;
+        if (line[first] == '[') {
+            std::size_t close = line.find(']', first);
+            section =
+                line.substr(first + 1, close == std::string::npos ? close : close - first - 1);
+            continue;
+        }
+        std::size_t eq = line.find('=');
+        if (eq == std::string::npos) continue;
+        std::string name = line.substr(first, eq - first);
+        while (!name.empty() && (name.back() == ' ' || name.back() == '\t'))
+            name.pop_back();
+        std::string full = section.empty() ? name : section + "." + name;
+        if (full == key) {
+            std::size_t value = line.find_first_not_of(" \t", eq + 1);
+            return {number, value == std::string::npos ? eq + 2 : value + 1, line};
+        }
+    }
+    return {};
+}
+
+// The first line a config-file parser cannot read: not blank, comment, section or key = value.
+KeyPlace find_bad_line(const std::string& content) {
+    std::istringstream in(content);
+    std::string line;
+    std::size_t number = 0;
+    while (std::getline(in, line)) {
+        ++number;
+        if (!line.empty() && line.back() == '\r') line.pop_back();
+        std::size_t first = line.find_first_not_of(" \t");
+        if (first == std::string::npos || line[first] == '#' || line[first] == '[') continue;
+        if (line.find('=') == std::string::npos) return {number, first + 1, line};
+    }
+    return {1, 1, ""};
+}
+
+// Reads --model FILE over the defaults; throws fapgen::Error with the file, line and column.
+ModelSettings load_settings(const std::string& path) {
+    ModelSettings settings;
+    if (path.empty()) return settings;
+    InputFile input(path);
+    std::string content((std::istreambuf_iterator<char>(input.stream())),
+                        std::istreambuf_iterator<char>());
+    const std::string& file = input.display_name();
+    auto error_at_key = [&](std::string_view key, std::string code, std::string message) {
+        KeyPlace place = find_key_line(content, key);
+        if (place.line == 0) place = {1, 1, ""};
+        return error_at({file, place.line, place.column}, place.text, 1, std::move(code),
+                        std::move(message));
+    };
+    po::options_description description;
+    for (const SettingInfo& s : setting_table())
+        description.add_options()(s.key().c_str(), po::value<std::string>());
+    po::parsed_options parsed(&description);
+    try {
+        std::istringstream in(content);
+        parsed = po::parse_config_file(in, description, false);
+    } catch (const po::unknown_option& e) {
+        KeyPlace place = find_key_line(content, e.get_option_name());
+        if (place.line == 0) place = {1, 1, ""};
+        throw error_at({file, place.line, 1}, place.text, 1, "unknown-setting",
+                       fmt::format("expected a setting that `fapgen model` prints, found '{}'",
+                                   e.get_option_name()));
+    } catch (const po::error& e) {
+        KeyPlace place = find_bad_line(content);
+        throw error_at({file, place.line, place.column}, place.text, 1, "model-syntax",
+                       fmt::format("expected 'key = value', a [section] or a # comment, found "
+                                   "a line the INI parser rejects ({})",
+                                   e.what()));
+    }
+    for (const po::option& option : parsed.options) {
+        const SettingInfo* setting = find_setting(option.string_key);
+        if (!setting || option.value.empty()) continue;
+        if (auto problem = setting->set(settings, setting->index, option.value.front()))
+            throw error_at_key(option.string_key, "bad-setting",
+                               fmt::format("{} (setting {})", *problem, option.string_key));
+    }
+    if (auto problem = check_settings(settings))
+        throw error_at_key(problem->key, "bad-setting",
+                           fmt::format("{} (setting {})", problem->message, problem->key));
+    return settings;
+}
+
+std::optional<Language> parse_language(std::string_view command, const std::string& text) {
+    if (auto l = find_language(text)) return l;
+    print_usage_error(
+        command, fmt::format("--lang: expected {}, found '{}'", choices(language_table()), text));
+    return std::nullopt;
+}
+
+struct Utterance {
+    std::vector<TimedWord> words;
+    Ticks end = 0;
+};
+
+// Reads and times the whole annotation: every input error is raised here, before any output.
+Utterance read_utterance(const UtteranceOptions& o, Language language,
+                         const ModelSettings& settings) {
+    // ---- timing formats (issue 4, timing part): the timing is read first, since the
+    // syllable-list format carries its own annotation (no --pw); its format is detected with a
+    // note; phone-level timing is grouped into the annotation's syllables.
+    std::optional<Timing> timing;
+    std::string timing_name;
+    if (!o.timing_path.empty()) {
+        InputFile timing_input(o.timing_path);
+        timing_name = timing_input.display_name();
+        std::optional<std::string_view> forced;
+        if (o.timing_format != "auto") forced = o.timing_format;
+        TimingOptions timing_options;
+        timing_options.tier = o.tier;
+        timing = read_timing(timing_input.stream(), timing_name, forced, timing_options,
+                             [](const Diagnostic& d) { fmt::print(stderr, "{}\n", d); });
+    }
+    std::vector<ProsodicWord> words;
+    if (o.pw_path.empty()) {
+        words = annotation_from_timing(*timing, language);
+    } else {
+        InputFile pw_input(o.pw_path);
+        words = read_annotation(pw_input.stream(), pw_input.display_name(), language, settings);
+    }
+    std::optional<SyllableClock> clock;
+    if (!timing) {
+        clock = SyllableClock::nominal(settings.nominal_syllable);
+    } else {
+        clock = SyllableClock::from_timing(
+            syllable_timing(std::move(*timing), expected_syllables(words), language), timing_name);
+    }
+    // ---- end of timing formats
+    Utterance u;
+    SourceLocation last = words.back().where;
+    for (ProsodicWord& w : words)
+        u.words.push_back(clock->place(std::move(w)));
+    clock->finish(last);
+    u.end = clock->end_of_speech();
+    return u;
+}
+
+// Usage checks shared by synth and analyze; returns an exit status on trouble.
+std::optional<int> check_utterance_options(std::string_view command, const UtteranceOptions& o) {
+    if (o.pw_path.empty() && o.timing_path.empty()) { // a syllable list needs no --pw (issue 4)
+        print_usage_error(command, "expected --pw ANNOTATION, or a --timing that carries its "
+                                   "own (the syllable-list format)");
+        return kExitTrouble;
+    }
+    if (o.timing_format != "auto" && !find_timing_format(o.timing_format)) {
+        print_usage_error(command, fmt::format("--timing-format: expected auto or one of {}, "
+                                               "found '{}'",
+                                               timing_format_keys(), o.timing_format));
+        return kExitTrouble;
+    }
+    return std::nullopt;
+}
+
+// ------------------------------------------------------------------------------------ synth
+
+int run_synth_command(const std::vector<std::string>& args) {
+    CommandLine cl{"synth",
+                   "fapgen synth --pw ANNOTATION [--timing TIMING|-] [-o OUT.fap|-] "
+                   "[--lang yue|cmn] [--fps N] [--seed N] [--head prosodic|random|none] "
+                   "[--model FILE]",
+                   "Writes a .fap stream whose head_pitch (FAP 48) nods once per prosodic word, "
+                   "by the sine model of Zhang, Wu, Meng and Cai (docs/model.md): Amp and Avg "
+                   "by the PW's (P,A), the lowest point on the stressed, else falling-tone, else "
+                   "first syllable. The stream is in the form every known player reads; it goes "
+                   "to standard output unless -o names a file, which is complete or not written "
+                   "at all. Input errors are reported as FILE:LINE:COL and exit with status 1."};
+    UtteranceOptions uo;
+    std::string out_path = "-", head_text = "prosodic";
+    int fps = 25;
+    std::uint64_t seed = 0;
+    uo.add(cl);
+    cl.options.add_options()("output,o", po::value(&out_path)->default_value("-"),
+                             "output .fap ('-' is standard output, the default)")(
+        "fps", po::value(&fps)->default_value(25), "frames per second (1 to 1000)")(
+        "seed", po::value(&seed), "random seed (default: rng.seed of the model, 1)")(
+        "head", po::value(&head_text)->default_value("prosodic"), head_mode_help().c_str());
+    po::variables_map vm;
+    if (auto exit = parse_command_line(cl, args, vm)) return *exit;
+    if (auto exit = check_utterance_options(cl.command, uo)) return *exit;
+    auto language = parse_language(cl.command, uo.lang);
+    if (!language) return kExitTrouble;
+    auto mode = find_head_mode(head_text);
+    if (!mode) {
+        print_usage_error(cl.command, fmt::format("--head: expected {}, found '{}'",
+                                                  choices(head_mode_table()), head_text));
+        return kExitTrouble;
+    }
+    if (fps < 1 || fps > 1000) {
+        print_usage_error(cl.command, fmt::format("--fps: expected 1 to 1000, found {}", fps));
+        return kExitTrouble;
+    }
+    try {
+        ModelSettings settings = load_settings(uo.model_path);
+        Utterance utterance = read_utterance(uo, *language, settings);
+        SynthesisOptions options{*mode, *language, fps, vm.count("seed") ? seed : settings.seed};
+        const std::int64_t frame_count = FrameClock{fps}.frames_to_show(utterance.end);
+
+        fap::Header header;
+        header.name =
+            out_path == "-" ? "fapgen.fap" : std::filesystem::path(out_path).filename().string();
+        header.frame_rate = fps;
+        header.frame_count = frame_count;
+        fap::OutputFile output(out_path);
+        fap::Writer writer(output.stream(), header);
+        synthesize_head(
+            utterance.words, frame_count, settings, options,
+            [&](const fap::Frame& f) { writer.write(f); },
+            [&](const Diagnostic& d) {
+                Diagnostic shown = d;
+                if (shown.where.file.empty()) shown.where.file = uo.pw_path;
+                fmt::print(stderr, "{}\n", shown);
+            });
+        writer.finish();
+        output.commit();
+    } catch (const Error& e) {
+        fmt::print(stderr, "{}\n", e.diagnostic());
+        return kExitFailed;
+    }
+    return kExitOk;
+}
+
+// ---------------------------------------------------------------------------------- analyze
+
+std::string pa_text(double p, double a) {
+    return fmt::format("({},{})", p, a);
+}
+
+std::string syllable_text(const TimedWord& w, std::optional<std::size_t> i) {
+    return i ? w.word.syllables[*i].text : std::string("(pause)");
+}
+
+void print_analysis_text(const std::string& stream, const fap::Header& header,
+                         const std::vector<TimedWord>& words, const StreamAnalysis& a,
+                         double gain) {
+    fmt::print("{}: {} prosodic words, {} frames at {} fps; positions in face heights "
+               "(head_pitch / {}), downward positive\n\n",
+               stream, words.size(), header.frame_count, header.frame_rate, gain);
+    fmt::print("{:>4} {:<9} {:>9} {:>9} {:>6}  {:<10} {:<13} {:<9} {:>8}  {}\n", "PW", "(P,A)",
+               "amplitude", "average", "peak", "syllable", "is", "rules", "Eq.1 Amp", "text");
+    for (const WordMeasure& m : a.words) {
+        const TimedWord& w = words[m.word_index];
+        if (m.frames == 0) {
+            fmt::print("{:>4} {:<9} (no head_pitch frames)  {}\n", m.word_index + 1,
+                       pa_text(m.pleasure, m.arousal), w.word.text);
+            continue;
+        }
+        std::string rules =
+            w.word.syllables[m.rule_choice.syllable].text + (m.peak_on_rule_syllable ? " =" : " x");
+        fmt::print("{:>4} {:<9} {:>9.4f} {:>9.4f} {:>6}  {:<10} {:<13} {:<9} {:>8.4f}{} {}\n",
+                   m.word_index + 1, pa_text(m.pleasure, m.arousal), m.amplitude, m.average,
+                   m.peak_frame, syllable_text(w, m.peak_syllable),
+                   m.peak_syllable ? peak_rule_info(m.peak_class).key : "-", rules, m.nod_amp,
+                   m.nod_amp_in_range ? " " : "!", w.word.text);
+    }
+    fmt::print("\nBy (P,A), as Table 3 of the paper:\n");
+    fmt::print("  {:<9} {:>4}  {:>14} {:>7}  {:>12} {:>7}\n", "(P,A)", "PWs", "amplitude mean",
+               "std", "average mean", "std");
+    for (const ExpressivityGroup& g : a.groups)
+        fmt::print("  {:<9} {:>4}  {:>14.4f} {:>7.4f}  {:>12.4f} {:>7.4f}\n",
+                   pa_text(g.pleasure, g.arousal), g.count, g.amplitude_mean, g.amplitude_std,
+                   g.average_mean, g.average_std);
+    std::size_t total = 0;
+    for (std::size_t c : a.peak_counts)
+        total += c;
+    fmt::print("\nWhere the peaks fell, as Table 4 of the paper:\n");
+    for (const PeakRuleInfo& r : peak_rule_table()) {
+        std::size_t c = a.peak_counts[static_cast<std::size_t>(r.rule)];
+        fmt::print("  {:<28} {:>5}  {:>5.1f} %\n", r.display, c,
+                   total ? 100.0 * static_cast<double>(c) / static_cast<double>(total) : 0.0);
+    }
+    fmt::print("\nPeaks on the syllable the rules choose: {} of {}\n", a.peaks_on_rule_syllable,
+               total);
+    fmt::print("Eq. 1 Amp (lowest - Avg) in its Table 5 range: {} of {}\n", a.peaks_in_range,
+               total);
+    fmt::print("Largest frame step: {} AU at frame {}; bound from the nods: {:.1f} AU\n",
+               a.max_step_au, a.max_step_frame, a.step_bound_au);
+}
+
+void print_analysis_json(const std::string& stream, const fap::Header& header,
+                         const std::vector<TimedWord>& words, const StreamAnalysis& a,
+                         double gain) {
+    auto seconds = [](Ticks t) { return static_cast<double>(t) / kTicksPerSecond; };
+    JsonWriter j;
+    j.begin_object();
+    j.key("stream").value(stream);
+    j.key("fps").value(header.frame_rate);
+    j.key("frames").value(header.frame_count);
+    j.key("gain_au_per_face_height").value(gain);
+    j.key("words").begin_array();
+    for (const WordMeasure& m : a.words) {
+        const TimedWord& w = words[m.word_index];
+        j.begin_object();
+        j.key("index").value(m.word_index + 1);
+        j.key("text").value(w.word.text);
+        j.key("line").value(w.word.where.line);
+        j.key("pleasure").value(m.pleasure);
+        j.key("arousal").value(m.arousal);
+        j.key("start").value(seconds(m.span.start));
+        j.key("end").value(seconds(m.span.end));
+        j.key("frames").value(m.frames);
+        if (m.frames > 0) {
+            j.key("amplitude").value(m.amplitude);
+            j.key("average").value(m.average);
+            j.key("highest").value(m.highest);
+            j.key("lowest").value(m.lowest);
+            j.key("peak_frame").value(m.peak_frame);
+            j.key("peak_syllable");
+            if (m.peak_syllable)
+                j.value(*m.peak_syllable + 1);
+            else
+                j.null();
+            j.key("peak_syllable_text").value(syllable_text(w, m.peak_syllable));
+            j.key("peak_is");
+            if (m.peak_syllable)
+                j.value(peak_rule_info(m.peak_class).key);
+            else
+                j.null();
+        }
+        j.key("rule_syllable").value(m.rule_choice.syllable + 1);
+        j.key("rule").value(peak_rule_info(m.rule_choice.rule).key);
+        j.key("peak_on_rule_syllable").value(m.peak_on_rule_syllable);
+        j.key("model_amp_min").value(m.model.amp_min);
+        j.key("model_amp_max").value(m.model.amp_max);
+        j.key("model_avg").value(m.model.avg);
+        if (m.frames > 0) {
+            j.key("eq1_amp").value(m.nod_amp);
+            j.key("eq1_amp_in_range").value(m.nod_amp_in_range);
+        }
+        j.end_object();
+    }
+    j.end_array();
+    j.key("by_pa").begin_array();
+    for (const ExpressivityGroup& g : a.groups) {
+        j.begin_object();
+        j.key("pleasure").value(g.pleasure);
+        j.key("arousal").value(g.arousal);
+        j.key("count").value(g.count);
+        j.key("amplitude_mean").value(g.amplitude_mean);
+        j.key("amplitude_std").value(g.amplitude_std);
+        j.key("average_mean").value(g.average_mean);
+        j.key("average_std").value(g.average_std);
+        j.end_object();
+    }
+    j.end_array();
+    j.key("peaks").begin_object();
+    for (const PeakRuleInfo& r : peak_rule_table())
+        j.key(r.key).value(a.peak_counts[static_cast<std::size_t>(r.rule)]);
+    j.end_object();
+    j.key("peaks_on_rule_syllable").value(a.peaks_on_rule_syllable);
+    j.key("eq1_amp_in_range").value(a.peaks_in_range);
+    j.key("max_step_au").value(a.max_step_au);
+    j.key("max_step_frame").value(a.max_step_frame);
+    j.key("step_bound_au").value(a.step_bound_au);
+    j.end_object();
+    std::cout << j.str();
+}
+
+int run_analyze_command(const std::vector<std::string>& args) {
+    CommandLine cl{"analyze", "fapgen analyze STREAM --pw ANNOTATION [--timing TIMING] [options]",
+                   "Measures a stream's head nods the way Section 4 of the paper measured its "
+                   "speaker (docs/analyze.md): per prosodic word its (P,A), the amplitude (max - "
+                   "min) and average of head_pitch in face heights, the peak point (frame of "
+                   "the lowest head position), the syllable it falls on and what that syllable "
+                   "is; then summaries by (P,A) (Table 3) and of where the peaks fell (Table 4)."};
+    UtteranceOptions uo;
+    std::string stream_path, format_text;
+    uo.add(cl);
+    add_format_option(cl, format_text);
+    cl.options.add_options()("stream", po::value(&stream_path), "the .fap stream to measure");
+    cl.positional.add("stream", 1);
+    po::variables_map vm;
+    if (auto exit = parse_command_line(cl, args, vm)) return *exit;
+    auto format = parse_format(cl.command, format_text);
+    if (!format) return kExitTrouble;
+    if (stream_path.empty()) {
+        print_usage_error(cl.command, "expected a STREAM to analyze");
+        return kExitTrouble;
+    }
+    if (auto exit = check_utterance_options(cl.command, uo)) return *exit;
+    auto language = parse_language(cl.command, uo.lang);
+    if (!language) return kExitTrouble;
+    try {
+        ModelSettings settings = load_settings(uo.model_path);
+        InputFile stream_input(stream_path);
+        fap::Reader reader(stream_input.stream(), stream_input.display_name());
+        const fap::Header header = reader.header();
+        const double rate = header.frame_rate;
+        if (rate != std::round(rate))
+            throw error_at(
+                {stream_input.display_name(), 1, 1}, "", 1, "fractional-fps",
+                fmt::format("expected a whole number of frames per second, found {}", rate));
+        std::vector<std::optional<double>> head_pitch(
+            static_cast<std::size_t>(std::max<std::int64_t>(header.frame_count, 0)));
+        while (auto frame = reader.next()) {
+            if (frame->index < 0) continue;
+            auto k = static_cast<std::size_t>(frame->index);
+            if (k >= head_pitch.size()) head_pitch.resize(k + 1);
+            if (frame->mask.test(fap::kHeadPitchFap))
+                head_pitch[k] = frame->value(fap::kHeadPitchFap);
+        }
+        Utterance utterance = read_utterance(uo, *language, settings);
+        FrameClock clock{static_cast<int>(rate)};
+        StreamAnalysis analysis =
+            analyze_head(utterance.words, head_pitch, clock, settings, *language);
+        if (*format == ReportFormat::json)
+            print_analysis_json(stream_input.display_name(), header, utterance.words, analysis,
+                                settings.gain_au_per_face_height);
+        else
+            print_analysis_text(stream_input.display_name(), header, utterance.words, analysis,
+                                settings.gain_au_per_face_height);
+    } catch (const Error& e) {
+        fmt::print(stderr, "{}\n", e.diagnostic());
+        return kExitFailed;
+    }
+    return kExitOk;
+}
+
+// ------------------------------------------------------------------------------------ model
+
+int run_model_command(const std::vector<std::string>& args) {
+    CommandLine cl{"model", "fapgen model [--model FILE]",
+                   "Prints the head-movement model's settings in the INI form --model reads, "
+                   "each with a comment saying where its number comes from (a table of the "
+                   "paper, or a decision of SPEC section 2). With --model, prints that file's "
+                   "settings merged over the defaults."};
+    std::string model_path;
+    cl.options.add_options()("model", po::value(&model_path), "settings file to merge");
+    po::variables_map vm;
+    if (auto exit = parse_command_line(cl, args, vm)) return *exit;
+    try {
+        std::cout << format_model_file(load_settings(model_path));
+    } catch (const Error& e) {
+        fmt::print(stderr, "{}\n", e.diagnostic());
+        return kExitFailed;
+    }
+    return kExitOk;
+}
+
+} // namespace
+
+int run_synth(const std::vector<std::string>& args) {
+    return run_synth_command(args);
+}
+int run_analyze(const std::vector<std::string>& args) {
+    return run_analyze_command(args);
+}
+int run_model(const std::vector<std::string>& args) {
+    return run_model_command(args);
+}
+
+} // namespace fapgen::cli

@@ -1,0 +1,22 @@
+# The synthesis library: annotations, timing readers, the head model and its analysis.
+# Sources are globbed so that each timing format or stage added beside the others is built.
+file(GLOB synth_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp
+                                          ${CMAKE_CURRENT_SOURCE_DIR}/src/*/*.cpp)
+add_library(synth ${synth_sources})
+add_library(fapgen::synth ALIAS synth)
+set_target_properties(synth PROPERTIES OUTPUT_NAME fapgen_synth EXPORT_NAME synth
+                                       POSITION_INDEPENDENT_CODE ON)
+target_include_directories(synth PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                        $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_features(synth PUBLIC cxx_std_20)
+target_link_libraries(synth PUBLIC fapgen::fap)
+fapgen_target_defaults(synth)
+include(readings/readings.cmake) # Unihan readings table, generated at build time
+fapgen_add_readings(synth)
+
+if(FAPGEN_INSTALL)
+  install(TARGETS synth EXPORT fapgenTargets
+          ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+          LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+endif()

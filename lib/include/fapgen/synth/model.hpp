@@ -1,0 +1,140 @@
+// The head-movement model of Zhang, Wu, Meng and Cai, with every number a setting whose default
+// is the paper's value (or a decision of SPEC §2), and the enums that select what it does.
+#pragma once
+
+#include "fapgen/synth/timing.hpp"
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace fapgen::synth {
+
+// --lang: the romanisation of the syllables and which of its tones fall.
+enum class Language : std::uint8_t { yue, cmn };
+
+struct LanguageInfo {
+    Language language;
+    std::string_view key;  // as given to --lang
+    std::string_view name; // for help and messages
+    std::string_view romanisation;
+    std::string_view tones; // the tone digits a syllable may end in
+};
+
+std::span<const LanguageInfo> language_table();
+const LanguageInfo& language_info(Language language);
+std::optional<Language> find_language(std::string_view key);
+
+// --head: the three conditions of the paper's perceptual evaluation.
+enum class HeadMode : std::uint8_t { prosodic, random, none };
+
+struct HeadModeInfo {
+    HeadMode mode;
+    std::string_view key;         // as given to --head
+    std::string_view description; // for help text
+};
+
+std::span<const HeadModeInfo> head_mode_table();
+const HeadModeInfo& head_mode_info(HeadMode mode);
+std::optional<HeadMode> find_head_mode(std::string_view key);
+
+// Why a syllable carries a PW's peak (the paper's three rules, Table 4's columns, and the
+// random baseline).
+enum class PeakRule : std::uint8_t { stressed, falling_tone, first, other };
+
+struct PeakRuleInfo {
+    PeakRule rule;
+    std::string_view key;     // "stressed", "falling-tone", "first", "other"
+    std::string_view display; // Table 4's column heading
+};
+
+std::span<const PeakRuleInfo> peak_rule_table();
+const PeakRuleInfo& peak_rule_info(PeakRule rule);
+
+// One measured (P,A) combination of Table 5.
+struct ExpressivityPoint {
+    double pleasure = 0;
+    double arousal = 0;
+    double amp_min = 0; // Amp is drawn uniformly in [amp_min, amp_max]
+    double amp_max = 0;
+    double avg = 0; // the sine's mean, in face heights, downward positive
+    bool operator==(const ExpressivityPoint&) const = default;
+};
+
+// What the model uses for one PW's (P,A).
+struct Expressivity {
+    double amp_min = 0;
+    double amp_max = 0;
+    double avg = 0;
+};
+
+struct ModelSettings {
+    std::array<ExpressivityPoint, 4> points{{
+        {0.0, 0.0, 0.025, 0.053, -0.004},
+        {0.0, 0.5, 0.033, 0.082, -0.025},
+        {1.0, 0.5, 0.031, 0.087, -0.015},
+        {1.0, 1.0, 0.043, 0.118, -0.012},
+    }};
+    // Inverse-distance weighting power for (P,A) between the measured points.
+    double interpolation_power = 2.0;
+    // head_pitch angle units per face height of y (0.5 rad).
+    double gain_au_per_face_height = 50'000.0;
+    // Duration of a syllable when no timing is given.
+    Ticks nominal_syllable = 2 * kTicksPerSecond / 10;
+    // Superlatives whose characters stress their syllables (UTF-8, one entry per word).
+    std::vector<std::string> stress_lexicon{"最", "極", "极", "很", "非常"};
+    // Falling tones, per language (tone digits).
+    std::string falling_tones_yue = "4";
+    std::string falling_tones_cmn = "4";
+    // --head random: Amp from the union of the Table 5 ranges, fixed Avg.
+    double random_amp_min = 0.025;
+    double random_amp_max = 0.118;
+    double random_avg = -0.019;
+    // Fraction of the model's steepest slope a blended frame step may use.
+    double blend_slope_limit = 1.0;
+    // Junctions stay this far (face heights) below both peaks, so that each PW's lowest point
+    // stays on its peak frame after rounding to integer AU.
+    double blend_peak_margin = 0.001;
+    std::uint64_t seed = 1;
+
+    bool operator==(const ModelSettings&) const = default;
+    const std::string& falling_tones(Language language) const {
+        return language == Language::yue ? falling_tones_yue : falling_tones_cmn;
+    }
+};
+
+// Amp range and Avg for a (P,A) in [0,1]²: exact at the measured points, inverse-distance
+// weighted between them (see docs/model.md).
+Expressivity expressivity_at(const ModelSettings& settings, double pleasure, double arousal);
+
+// One setting of the model file: `fapgen model` prints the table, `--model` reads it.
+struct SettingInfo {
+    std::string section; // INI section, e.g. "point1"
+    std::string name;    // key within it, e.g. "amp_min"
+    std::string source;  // where the default comes from, printed as a comment
+    std::string (*get)(const ModelSettings&, std::size_t index);
+    // Returns an "expected ..., found ..." message on a bad value.
+    std::optional<std::string> (*set)(ModelSettings&, std::size_t index, std::string_view value);
+    std::size_t index = 0; // which point, for the per-point settings
+    std::string key() const { return section + "." + name; }
+};
+
+const std::vector<SettingInfo>& setting_table();
+const SettingInfo* find_setting(std::string_view key);
+
+// The defaults (or any settings) in the INI form `--model` reads, one commented line each.
+std::string format_model_file(const ModelSettings& settings);
+
+// Checks relations between settings (ranges ordered, gain positive, ...). Returns the first
+// problem as "expected ..., found ..." with the key it concerns.
+struct SettingProblem {
+    std::string key;
+    std::string message;
+};
+std::optional<SettingProblem> check_settings(const ModelSettings& settings);
+
+} // namespace fapgen::synth

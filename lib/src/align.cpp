@@ -1,0 +1,134 @@
+// Stage 1: annotation syllables paired with times, and the frame grid.
+#include "fapgen/synth/pipeline.hpp"
+#include "text.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <fmt/format.h>
+#include <utility>
+
+namespace fapgen::synth {
+namespace {
+
+std::string lower(std::string_view s) {
+    std::string out(s);
+    for (char& c : out)
+        c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return out;
+}
+
+// A timing label names a syllable when its letters match and its tone digit, if any, too.
+bool label_matches(std::string_view label, const Syllable& syllable) {
+    std::string l = lower(label);
+    if (!l.empty() && l.back() == '*') l.pop_back();
+    if (!l.empty() && l.back() >= '0' && l.back() <= '9') {
+        if (l.back() - '0' != syllable.tone) return false;
+        l.pop_back();
+    }
+    return l == lower(syllable.base);
+}
+
+Error timing_error(const TimedSegment& segment, std::string code, std::string message) {
+    std::size_t span = std::max<std::size_t>(1, segment.label.size());
+    return error_at(segment.where, segment.source_line, span, std::move(code), std::move(message));
+}
+
+} // namespace
+
+SyllableClock SyllableClock::from_timing(Timing timing, std::string timing_file) {
+    SyllableClock clock;
+    clock.timing_ = std::move(timing);
+    clock.timing_file_ = std::move(timing_file);
+    return clock;
+}
+
+SyllableClock SyllableClock::nominal(Ticks syllable_duration) {
+    SyllableClock clock;
+    clock.nominal_duration_ = syllable_duration;
+    return clock;
+}
+
+TimedWord SyllableClock::place(ProsodicWord word) {
+    TimedWord timed;
+    timed.syllables.reserve(word.syllables.size());
+    if (!timing_) {
+        for (std::size_t i = 0; i < word.syllables.size(); ++i) {
+            timed.syllables.push_back({nominal_time_, nominal_time_ + nominal_duration_});
+            nominal_time_ += nominal_duration_;
+        }
+        timed.word = std::move(word);
+        return timed;
+    }
+    const std::vector<TimedSegment>& segments = timing_->segments;
+    for (std::size_t i = 0; i < word.syllables.size(); ++i) {
+        const Syllable& syllable = word.syllables[i];
+        while (next_segment_ < segments.size() && is_silence_label(segments[next_segment_].label))
+            ++next_segment_;
+        if (next_segment_ == segments.size()) {
+            std::size_t paired = 0;
+            for (const TimedSegment& s : segments)
+                paired += is_silence_label(s.label) ? 0 : 1;
+            throw word.error(
+                syllable.column, syllable.text.size() + (syllable.stressed ? 1 : 0),
+                "count-mismatch",
+                fmt::format("expected a timed syllable for '{}' in {}, found the "
+                            "end of that timing after its {} syllables{}",
+                            syllable.text, timing_file_, paired,
+                            segments.empty()
+                                ? std::string()
+                                : fmt::format(" (last at line {})", segments.back().where.line)));
+        }
+        const TimedSegment& segment = segments[next_segment_++];
+        if (!label_matches(segment.label, syllable))
+            throw timing_error(segment, "label-mismatch",
+                               fmt::format("expected the syllable '{}' of the annotation ({}), "
+                                           "found the label '{}'",
+                                           syllable.text, word.syllable_position(i),
+                                           segment.label));
+        if (segment.end <= segment.start)
+            throw timing_error(segment, "empty-interval",
+                               fmt::format("expected a positive duration for the syllable '{}' "
+                                           "({}), found {} s to {} s",
+                                           syllable.text, word.syllable_position(i),
+                                           text::format_seconds(segment.start),
+                                           text::format_seconds(segment.end)));
+        timed.syllables.push_back({segment.start, segment.end});
+    }
+    timed.word = std::move(word);
+    return timed;
+}
+
+void SyllableClock::finish(const SourceLocation& annotation_end) const {
+    if (!timing_) return;
+    const std::vector<TimedSegment>& segments = timing_->segments;
+    for (std::size_t i = next_segment_; i < segments.size(); ++i) {
+        if (is_silence_label(segments[i].label)) continue;
+        throw timing_error(segments[i], "count-mismatch",
+                           fmt::format("expected no more syllables, since the annotation {} ends "
+                                       "at line {}, found the label '{}'",
+                                       annotation_end.file, annotation_end.line,
+                                       segments[i].label));
+    }
+}
+
+Ticks SyllableClock::end_of_speech() const {
+    if (!timing_) return nominal_time_;
+    Ticks end = 0;
+    for (const TimedSegment& s : timing_->segments)
+        end = std::max(end, s.end);
+    return end;
+}
+
+Ticks FrameClock::time_of(std::int64_t frame) const {
+    return (frame * kTicksPerSecond + fps / 2) / fps;
+}
+
+std::int64_t FrameClock::first_at_or_after(Ticks t) const {
+    return (t * fps + kTicksPerSecond - 1) / kTicksPerSecond;
+}
+
+std::int64_t FrameClock::frames_to_show(Ticks end) const {
+    return end * fps / kTicksPerSecond + 1;
+}
+
+} // namespace fapgen::synth

@@ -1,0 +1,36 @@
+// Small text helpers shared by the readers of lib/: tokens with columns, exact decimals.
+#pragma once
+
+#include "fapgen/synth/timing.hpp"
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace fapgen::synth::text {
+
+struct Token {
+    std::string_view text;
+    std::size_t column = 0; // 1-based byte column
+};
+
+// Splits on spaces and tabs.
+std::vector<Token> split_blank(std::string_view line);
+
+// A plain decimal: digits with an optional fraction ("0", "0.5", ".5", "12.250").
+bool is_plain_decimal(std::string_view s);
+std::optional<double> parse_decimal(std::string_view s);
+
+// Seconds as a plain decimal to ticks, exactly (rounded half up past the 7th decimal).
+std::optional<Ticks> parse_seconds(std::string_view s);
+// Ticks as seconds, shortest exact decimal ("0.25", "12").
+std::string format_seconds(Ticks ticks);
+
+// Unicode code points of UTF-8 text, each as its bytes; invalid bytes stand alone.
+std::vector<std::string_view> code_points(std::string_view utf8);
+
+// Reads a line without its LF or CRLF; false at the end of the stream.
+bool read_line(std::istream& in, std::string& line);
+
+} // namespace fapgen::synth::text
