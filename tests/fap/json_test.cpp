@@ -40,6 +40,11 @@ TEST(JsonWriter, InvalidUtf8IsReplaced) {
               "\"a\\ufffdb\"");
     EXPECT_EQ(json_quote("\xC3"), "\"\\ufffd\"");   // truncated sequence
     EXPECT_EQ(json_quote("\x80x"), "\"\\ufffdx\""); // stray continuation byte
+    // Overlong forms, surrogates and code points above U+10FFFF are not UTF-8 either.
+    EXPECT_EQ(json_quote("\xC0\x80"), "\"\\ufffd\\ufffd\"");
+    EXPECT_EQ(json_quote("\xED\xA0\x80"), "\"\\ufffd\\ufffd\\ufffd\"");
+    EXPECT_EQ(json_quote("\xF4\x90\x80\x80"), "\"\\ufffd\\ufffd\\ufffd\\ufffd\"");
+    EXPECT_EQ(json_quote("\xE5\xA4\xAA"), "\"\xE5\xA4\xAA\""); // 太 stays as it is
 }
 
 } // namespace
