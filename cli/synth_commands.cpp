@@ -7,8 +7,9 @@
 #include "fapgen/synth/annotation.hpp"
 #include "fapgen/synth/model.hpp"
 #include "fapgen/synth/pipeline.hpp"
+#include "fapgen/synth/readings.hpp"
 #include "fapgen/synth/timing.hpp"
-#include "fapgen/synth/timing_input.hpp" // timing formats (issue 4)
+#include "fapgen/synth/timing_input.hpp"
 #include "input.hpp"
 #include "json.hpp"
 #include "options.hpp"
@@ -52,7 +53,8 @@ std::string language_help() {
 // The options synth and analyze share: where the PWs and their times come from.
 struct UtteranceOptions {
     std::string pw_path, timing_path, timing_format = "auto", lang = "yue", model_path;
-    std::string tier; // timing formats (issue 4): TextGrid tier
+    std::string tier; // TextGrid tier
+    bool verbose = false;
     void add(CommandLine& cl) {
         cl.options.add_options()("pw", po::value(&pw_path),
                                  "prosodic-word annotation (.pw, see docs/pw-format.md)")(
@@ -66,7 +68,9 @@ struct UtteranceOptions {
             "the first interval tier)")("lang", po::value(&lang)->default_value("yue"),
                                         language_help().c_str())(
             "model", po::value(&model_path),
-            "model settings file (INI, as `fapgen model` prints them)");
+            "model settings file (INI, as `fapgen model` prints them)")(
+            "verbose,v", po::bool_switch(&verbose),
+            "also say which reading was used for characters that have several");
     }
 };
 
@@ -182,9 +186,9 @@ struct Utterance {
 // Reads and times the whole annotation: every input error is raised here, before any output.
 Utterance read_utterance(const UtteranceOptions& o, Language language,
                          const ModelSettings& settings) {
-    // ---- timing formats (issue 4, timing part): the timing is read first, since the
-    // syllable-list format carries its own annotation (no --pw); its format is detected with a
-    // note; phone-level timing is grouped into the annotation's syllables.
+    // The timing is read first, since the syllable-list format carries its own annotation (no
+    // --pw); its format is detected with a note; phone-level timing is grouped into the
+    // annotation's syllables.
     std::optional<Timing> timing;
     std::string timing_name;
     if (!o.timing_path.empty()) {
@@ -203,6 +207,14 @@ Utterance read_utterance(const UtteranceOptions& o, Language language,
     } else {
         InputFile pw_input(o.pw_path);
         words = read_annotation(pw_input.stream(), pw_input.display_name(), language, settings);
+        // Written syllables that their characters cannot be read as are likely typos.
+        for (const ProsodicWord& w : words) {
+            for (const Diagnostic& d : check_written_syllables(w, language))
+                fmt::print(stderr, "{}\n", d);
+            if (o.verbose)
+                for (const Diagnostic& d : reading_choice_notes(w, language))
+                    fmt::print(stderr, "{}\n", d);
+        }
     }
     std::optional<SyllableClock> clock;
     if (!timing) {
@@ -211,7 +223,6 @@ Utterance read_utterance(const UtteranceOptions& o, Language language,
         clock = SyllableClock::from_timing(
             syllable_timing(std::move(*timing), expected_syllables(words), language), timing_name);
     }
-    // ---- end of timing formats
     Utterance u;
     SourceLocation last = words.back().where;
     for (ProsodicWord& w : words)
@@ -223,7 +234,7 @@ Utterance read_utterance(const UtteranceOptions& o, Language language,
 
 // Usage checks shared by synth and analyze; returns an exit status on trouble.
 std::optional<int> check_utterance_options(std::string_view command, const UtteranceOptions& o) {
-    if (o.pw_path.empty() && o.timing_path.empty()) { // a syllable list needs no --pw (issue 4)
+    if (o.pw_path.empty() && o.timing_path.empty()) { // a syllable list needs no --pw
         print_usage_error(command, "expected --pw ANNOTATION, or a --timing that carries its "
                                    "own (the syllable-list format)");
         return kExitTrouble;

@@ -183,7 +183,7 @@ Timing read_polly(std::istream& in, const std::string& file_name, const TimingOp
             add_segment(timing, m.time, next, "sil", source, m.line, m.value_column + 1);
         }
     }
-    // A word keeps the visemes spoken within it: the lip issue needs them.
+    // A word keeps the visemes spoken within it, for lip synchronisation.
     if (!words.empty())
         for (TimedSegment& s : timing.segments)
             for (const Mark* v : visemes)

@@ -5,7 +5,7 @@
 
 namespace fapgen::synth {
 
-// Written by synth (issue 3); timing_formats.cpp adapts it to TimingOptions.
+// timing_formats.cpp adapts it to TimingOptions.
 bool detect_audacity(std::string_view head);
 Timing read_audacity(std::istream& in, const std::string& file_name);
 

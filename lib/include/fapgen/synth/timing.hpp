@@ -47,8 +47,8 @@ struct TimedSegment {
     SourceLocation where;    // where the segment was read, for messages; the column is the
                              // label's, which messages about pairing point at
     std::string source_line; // the line as read, for carets (may be empty)
-    // Timing part (issue 4): the phones of a syllable grouped from phone-level timing, kept for
-    // lip sync; and the annotation of formats that carry their own (the original system's list).
+    // The phones of a syllable grouped from phone-level timing, kept for lip sync; and the
+    // annotation of formats that carry their own (the original system's syllable list).
     std::vector<TimedPhone> phones;
     std::optional<SyllableAnnotation> annotation;
 };
