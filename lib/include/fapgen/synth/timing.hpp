@@ -36,7 +36,7 @@ struct SyllableAnnotation {
     bool stressed = false;
     double pleasure = 0;
     double arousal = 0;
-    double dominance = 0;     // read and validated; the model does not use it
+    double dominance = 0; // read and validated; the model does not use it
 };
 
 // One labelled interval of a timing file.
@@ -56,7 +56,7 @@ struct TimedSegment {
 enum class SegmentLevel { syllable, phone, word };
 
 struct Timing {
-    std::string format;  // key of the reader that produced it, e.g. "audacity"
+    std::string format; // key of the reader that produced it, e.g. "audacity"
     SegmentLevel level = SegmentLevel::syllable;
     std::vector<TimedSegment> segments; // in time order, silences included
 };
@@ -66,9 +66,9 @@ bool is_silence_label(std::string_view label);
 
 // Settings of the readers; the defaults suit speech.
 struct TimingOptions {
-    std::string tier;                                 // TextGrid --tier; empty picks a default
-    Ticks longest_segment = 5 * kTicksPerSecond;      // a non-silent segment longer is an error
-    Ticks shortest_segment = kTicksPerMillisecond;    // a non-silent segment shorter is an error
+    std::string tier;                              // TextGrid --tier; empty picks a default
+    Ticks longest_segment = 5 * kTicksPerSecond;   // a non-silent segment longer is an error
+    Ticks shortest_segment = kTicksPerMillisecond; // a non-silent segment shorter is an error
     Ticks shortest_listed_syllable = 20 * kTicksPerMillisecond; // syllable-list `dur`
 };
 
