@@ -1,5 +1,7 @@
 #include "json_line.hpp"
 
+#include "timing_text.hpp"
+
 #include <fmt/format.h>
 
 namespace fapgen::synth::json_line {
@@ -123,24 +125,6 @@ private:
         return v;
     }
 
-    static void append_utf8(std::string& out, unsigned cp) {
-        if (cp < 0x80) {
-            out += static_cast<char>(cp);
-        } else if (cp < 0x800) {
-            out += static_cast<char>(0xC0 | (cp >> 6));
-            out += static_cast<char>(0x80 | (cp & 0x3F));
-        } else if (cp < 0x10000) {
-            out += static_cast<char>(0xE0 | (cp >> 12));
-            out += static_cast<char>(0x80 | ((cp >> 6) & 0x3F));
-            out += static_cast<char>(0x80 | (cp & 0x3F));
-        } else {
-            out += static_cast<char>(0xF0 | (cp >> 18));
-            out += static_cast<char>(0x80 | ((cp >> 12) & 0x3F));
-            out += static_cast<char>(0x80 | ((cp >> 6) & 0x3F));
-            out += static_cast<char>(0x80 | (cp & 0x3F));
-        }
-    }
-
     Value string_value() {
         Value v{Value::Kind::string, "", i_ + 1, 1};
         ++i_; // opening quote
@@ -190,7 +174,7 @@ private:
                     if (low < 0xDC00 || low >= 0xE000) fail("a low surrogate after a high one");
                     cp = 0x10000 + ((cp - 0xD800) << 10) + (low - 0xDC00);
                 }
-                append_utf8(v.text, cp);
+                timing_text::append_utf8(v.text, cp);
                 break;
             }
             default:
