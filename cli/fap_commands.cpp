@@ -84,6 +84,11 @@ void write_header_json(JsonWriter& j, const fap::Header& h) {
     j.end_object();
 }
 
+// "1 frame", "3 frames".
+std::string frames(std::int64_t n) {
+    return fmt::format("{} frame{}", n, n == 1 ? "" : "s");
+}
+
 // ---------------------------------------------------------------------------------- validate
 
 struct Validation {
@@ -383,19 +388,19 @@ int run_convert_command(const std::vector<std::string>& args) {
     if (report.name_changed)
         fmt::print(stderr, "{}: note: spaces in the name written as '_'\n", in);
     if (report.frames_filled > 0)
-        fmt::print(stderr, "{}: note: {} missing frames written with nothing masked\n", in,
-                   report.frames_filled);
+        fmt::print(stderr, "{}: note: {} missing from the input, written with nothing masked\n", in,
+                   frames(report.frames_filled));
     if (report.values_rounded > 0)
         fmt::print(stderr, "{}: note: {} decimal values rounded to integers\n", in,
                    report.values_rounded);
     if (report.high_level_dropped > 0)
         fmt::print(stderr,
-                   "{}: note: FAPs 1 and 2 masked off in {} frames: no layout of them "
-                   "suits every player; --target xface, greta or visage keeps them\n",
-                   in, report.high_level_dropped);
+                   "{}: note: FAPs 1 and 2 masked off in {}: no layout of them suits every "
+                   "player; --target xface, greta or visage keeps them\n",
+                   in, frames(report.high_level_dropped));
     if (report.high_level_narrowed > 0)
-        fmt::print(stderr, "{}: note: FAPs 1 and 2 written as one token in {} frames\n", in,
-                   report.high_level_narrowed);
+        fmt::print(stderr, "{}: note: FAPs 1 and 2 written as one token in {}\n", in,
+                   frames(report.high_level_narrowed));
     return kExitOk;
 }
 
@@ -661,8 +666,8 @@ int run_diff_command(const std::vector<std::string>& args) {
         const fap::FapInfo& info = fap::fap_info(fap);
         if (d.compared > 0 && d.max > 0) {
             const double tol = tolerances->by_fap[static_cast<std::size_t>(fap)];
-            fmt::print("FAP {} {}: max {:g}, RMS {:.4g} {} over {} frames; ", fap, info.name, d.max,
-                       d.rms(), fap::unit_info(info.unit).key, d.compared);
+            fmt::print("FAP {} {}: max {:g}, RMS {:.4g} {} over {}; ", fap, info.name, d.max,
+                       d.rms(), fap::unit_info(info.unit).key, frames(d.compared));
             if (d.beyond > 0)
                 fmt::print("{} beyond tolerance {:g}, first at frame {}\n", d.beyond, tol,
                            d.first_beyond);
@@ -670,9 +675,9 @@ int run_diff_command(const std::vector<std::string>& args) {
                 fmt::print("within tolerance {:g}\n", tol);
         }
         if (d.mask_only_a + d.mask_only_b > 0)
-            fmt::print("mask of FAP {} {}: on only in A in {} frames, only in B in {}; first at "
-                       "frame {}\n",
-                       fap, info.name, d.mask_only_a, d.mask_only_b, d.first_mask);
+            fmt::print("mask of FAP {} {}: on only in A in {}, only in B in {}; first at frame "
+                       "{}\n",
+                       fap, info.name, frames(d.mask_only_a), d.mask_only_b, d.first_mask);
     }
     fmt::print("{}\n", equal ? "streams are equal" : "streams differ");
     return equal ? kExitOk : kExitFailed;

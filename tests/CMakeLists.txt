@@ -8,6 +8,7 @@ set(FAPGEN_CORPUS_DIR "${PROJECT_SOURCE_DIR}/../shared/fap-corpus" CACHE PATH
 add_subdirectory(fap)
 add_subdirectory(synth)
 add_subdirectory(bench)
+add_subdirectory(cli)
 foreach(area timing readings speak)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
