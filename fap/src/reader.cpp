@@ -47,7 +47,8 @@ constexpr std::array<DeviationInfo, kDeviationCount> kDeviations{{
     {Deviation::name_with_spaces,
      "name-with-spaces",
      {P::xface, P::greta, P::vreng, P::visage},
-     "a stream name with spaces: Xface, Greta, VREng and visage read the name as one token and "
+     "a stream name with spaces, as Greta Java writes it: Xface, Greta, VREng and visage read the "
+     "name as one token and "
      "take its second word for the frame rate"},
     {Deviation::version_2_0,
      "version-2.0",
@@ -60,7 +61,7 @@ constexpr std::array<DeviationInfo, kDeviationCount> kDeviations{{
     {Deviation::mask_69_tokens,
      "mask-69-tokens",
      {P::xface, P::visage},
-     "69 mask tokens: Xface and visage read one FAP off from here on"},
+     "69 mask tokens, as Greta Java writes them: Xface and visage read one FAP off from here on"},
     {Deviation::decimal_value,
      "decimal-value",
      {P::greta, P::greta_java, P::vreng, P::visage},
