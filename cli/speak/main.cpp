@@ -29,7 +29,7 @@ constexpr int kExitFailed = 1;  // invalid input
 constexpr int kExitTrouble = 2; // usage, I/O or speech-engine trouble
 
 // The voices that read Latin text as the romanisation itself, so that each syllable is spoken
-// exactly as written, tone included (SPEC §6: plain `cmn` would read pinyin as English).
+// exactly as written, tone included (plain `cmn` would read pinyin as English).
 std::string voice_for(synth::Language language) {
     return language == synth::Language::yue ? "yue-Latn-jyutping" : "cmn-latn-pinyin";
 }

@@ -1,4 +1,4 @@
-// The reader: every dialect of SPEC section 4, and errors that name the place.
+// The reader: every dialect real players write, and errors that name the place.
 #include "support.hpp"
 
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// The FAP table against ../shared/SPEC.md section 3.
+// The FAP table against the MPEG-4 facial animation parameter list.
 #include "fapgen/fap/players.hpp"
 #include "fapgen/fap/table.hpp"
 
@@ -9,7 +9,7 @@
 namespace fapgen::fap {
 namespace {
 
-// SPEC section 3: the group of each FAP, by range.
+// The group of each FAP, by range.
 int spec_group(int fap) {
     if (fap <= 2) return 1;
     if (fap <= 18) return 2;
@@ -23,7 +23,7 @@ int spec_group(int fap) {
     return 10;
 }
 
-// SPEC section 3: "1 for FAPs 1-2; 4 for 3; 2 for 4-13, 31-36, 39-42, 51-60; 128 for 23-26;
+// Quantiser steps: "1 for FAPs 1-2; 4 for 3; 2 for 4-13, 31-36, 39-42, 51-60; 128 for 23-26;
 // 512 for 47; 170 for 48-50; 1 elsewhere."
 int spec_step(int fap) {
     auto in = [fap](int a, int b) { return fap >= a && fap <= b; };
@@ -35,7 +35,7 @@ int spec_step(int fap) {
     return 1;
 }
 
-// SPEC section 3's unit column, FAP by FAP (51-60 "as 4-13").
+// The unit of each FAP (51-60 "as 4-13").
 Unit spec_unit(int fap) {
     using enum Unit;
     if (fap >= 51 && fap <= 60) return spec_unit(fap - 47);

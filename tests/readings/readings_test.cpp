@@ -1,4 +1,4 @@
-// The compiled Unihan table: SPEC §7's facts, the pinyin conversion, several readings.
+// The compiled Unihan table: the example's readings, the pinyin conversion, several readings.
 #include "fapgen/synth/readings.hpp"
 
 #include <gtest/gtest.h>
@@ -71,7 +71,7 @@ TEST(Readings, UnknownCharactersHaveNone) {
 }
 
 TEST(Readings, TableCoversBothLanguages) {
-    // Unihan 15: about 29,700 kCantonese and 41,400 kMandarin entries (SPEC §6).
+    // Unihan 15: about 29,700 kCantonese and 41,400 kMandarin entries.
     EXPECT_GT(reading_table_characters(), 41000u);
 }
 

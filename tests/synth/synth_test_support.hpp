@@ -80,7 +80,7 @@ inline Synthesized synthesize(const std::vector<TimedWord>& words, const ModelSe
     return out;
 }
 
-// The SPEC §2 bound over a whole stream: max over PWs of Amp·2π/duration, per frame, in AU.
+// The slope bound over a whole stream: max over PWs of Amp·2π/duration, per frame, in AU.
 inline double step_bound_au(const std::vector<Nod>& nods, double gain, int fps) {
     double bound = 0;
     for (const Nod& n : nods)

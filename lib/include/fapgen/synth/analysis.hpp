@@ -47,7 +47,7 @@ struct StreamAnalysis {
     std::array<std::size_t, 4> peak_counts{}; // Table 4: by PeakRule
     std::size_t peaks_on_rule_syllable = 0;
     std::size_t peaks_in_range = 0;
-    // Largest frame-to-frame step of head_pitch (AU) and the bound of SPEC §2 computed from
+    // Largest frame-to-frame step of head_pitch (AU) and the slope bound computed from
     // the measured nods: max over PWs of nod_amp · 2π/duration · gain / fps.
     double max_step_au = 0;
     std::int64_t max_step_frame = 0; // the later frame of that step
