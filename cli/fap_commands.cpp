@@ -8,6 +8,7 @@
 #include "options.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <fmt/format.h>
 #include <map>
@@ -411,38 +412,40 @@ struct Tolerances {
     std::array<double, fap::kFapCount + 1> by_fap{};
 };
 
+// A tolerance: a finite, non-negative decimal number.
+std::optional<double> parse_tolerance(std::string_view text) {
+    double value = 0;
+    auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value,
+                                     std::chars_format::fixed | std::chars_format::scientific);
+    if (text.empty() || ec != std::errc{} || end != text.data() + text.size() ||
+        !std::isfinite(value) || value < 0)
+        return std::nullopt;
+    return value;
+}
+
+// A value for every FAP applies first, FAP=VALUE items after it, whatever their order.
 std::optional<Tolerances> parse_tolerances(const std::vector<std::string>& specs) {
-    Tolerances t;
-    auto number = [](std::string_view s) -> std::optional<double> {
-        try {
-            std::size_t used = 0;
-            double v = std::stod(std::string(s), &used);
-            if (used != s.size() || !std::isfinite(v) || v < 0) return std::nullopt;
-            return v;
-        } catch (const std::exception&) {
-            return std::nullopt;
-        }
-    };
+    std::optional<double> every;
+    std::vector<std::pair<int, double>> per_fap;
     for (const std::string& spec : specs) {
         std::string_view rest = spec;
         while (!rest.empty()) {
-            std::size_t comma = rest.find(',');
-            std::string_view item = rest.substr(0, comma);
+            const std::size_t comma = rest.find(',');
+            const std::string_view item = rest.substr(0, comma);
             rest = comma == std::string_view::npos ? std::string_view{} : rest.substr(comma + 1);
-            std::size_t eq = item.find('=');
+            const std::size_t eq = item.find('=');
             if (eq == std::string_view::npos) {
-                auto v = number(item);
-                if (!v) {
+                every = parse_tolerance(item);
+                if (!every) {
                     print_usage_error("diff", fmt::format("--tolerance: expected a non-negative "
                                                           "number or FAP=NUMBER, found '{}'",
                                                           item));
                     return std::nullopt;
                 }
-                t.by_fap.fill(*v);
                 continue;
             }
             auto fap = fap::find_fap(item.substr(0, eq));
-            auto v = number(item.substr(eq + 1));
+            auto v = parse_tolerance(item.substr(eq + 1));
             if (!fap || !v) {
                 print_usage_error("diff",
                                   fmt::format("--tolerance: expected FAP=NUMBER with a FAP number "
@@ -450,9 +453,13 @@ std::optional<Tolerances> parse_tolerances(const std::vector<std::string>& specs
                                               item));
                 return std::nullopt;
             }
-            t.by_fap[static_cast<std::size_t>(*fap)] = *v;
+            per_fap.emplace_back(*fap, *v);
         }
     }
+    Tolerances t;
+    if (every) t.by_fap.fill(*every);
+    for (auto [fap, v] : per_fap)
+        t.by_fap[static_cast<std::size_t>(fap)] = v;
     return t;
 }
 

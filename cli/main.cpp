@@ -2,6 +2,7 @@
 #include "command.hpp"
 
 #include <array>
+#include <cstdio>
 #include <exception>
 #include <fmt/format.h>
 #include <string>
@@ -55,7 +56,13 @@ int main(int argc, char** argv) {
         if (c.name != name) continue;
         args.erase(args.begin());
         try {
-            return c.run(args);
+            const int status = c.run(args);
+            // Reports go through C's stdout; a full disk or closed pipe shows only here.
+            if (std::fflush(stdout) != 0 || std::ferror(stdout)) {
+                fmt::print(stderr, "fapgen {}: cannot write to standard output\n", name);
+                return kExitTrouble;
+            }
+            return status;
         } catch (const std::exception& e) {
             fmt::print(stderr, "fapgen {}: {}\n", name, e.what());
             return kExitTrouble;

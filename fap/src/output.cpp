@@ -1,6 +1,7 @@
 #include "fapgen/fap/output.hpp"
 
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <fmt/format.h>
 #include <iostream>
@@ -9,12 +10,26 @@
 #include <unistd.h>
 
 namespace fapgen::fap {
+namespace {
+
+// A device, a pipe or a socket at the destination (/dev/null, a FIFO) must be written into,
+// not replaced by a renamed file.
+bool is_special_file(const std::string& path) {
+    std::error_code ec;
+    const auto status = std::filesystem::status(path, ec);
+    return !ec && std::filesystem::exists(status) && !std::filesystem::is_regular_file(status) &&
+           !std::filesystem::is_directory(status);
+}
+
+} // namespace
 
 OutputFile::OutputFile(std::string path) : path_(std::move(path)) {
-    // The temporary lives beside the destination so that the final rename stays on one file
-    // system and is atomic. Standard output gets a temporary too, copied out at commit, so
-    // that a failed run prints nothing rather than half a stream.
-    std::string pattern = to_stdout()
+    // A regular file is written to a temporary beside it, so that the final rename stays on one
+    // file system and is atomic. Standard output, devices and pipes get a temporary in the
+    // temporary directory, copied out at commit, so that a failed run writes nothing to them
+    // rather than half a stream.
+    copy_at_commit_ = to_stdout() || is_special_file(path_);
+    std::string pattern = copy_at_commit_
                               ? (std::filesystem::temp_directory_path() / "fapgen.XXXXXX").string()
                               : path_ + ".tmp.XXXXXX";
     int fd = ::mkstemp(pattern.data());
@@ -52,11 +67,8 @@ void OutputFile::commit() {
     file_.close();
     if (!written || file_.fail())
         throw std::runtime_error(fmt::format("{}: cannot write the output file", path_));
-    if (to_stdout()) {
-        std::ifstream in(temporary_, std::ios::binary);
-        std::cout << in.rdbuf();
-        std::cout.flush();
-        if (!std::cout) throw std::runtime_error("cannot write to standard output");
+    if (copy_at_commit_) {
+        copy_out();
         std::error_code ignored;
         std::filesystem::remove(temporary_, ignored);
         committed_ = true;
@@ -68,6 +80,22 @@ void OutputFile::commit() {
         throw std::runtime_error(
             fmt::format("{}: cannot replace the output file: {}", path_, ec.message()));
     committed_ = true;
+}
+
+void OutputFile::copy_out() {
+    std::ifstream in(temporary_, std::ios::binary);
+    if (to_stdout()) {
+        std::cout << in.rdbuf();
+        std::cout.flush();
+        // std::cout writes through C's stdout: its errors (a full disk) show only there.
+        if (!std::cout || std::fflush(stdout) != 0 || std::ferror(stdout))
+            throw std::runtime_error("cannot write to standard output");
+        return;
+    }
+    std::ofstream out(path_, std::ios::binary);
+    out << in.rdbuf();
+    out.flush();
+    if (!out) throw std::runtime_error(fmt::format("{}: cannot write the output file", path_));
 }
 
 } // namespace fapgen::fap

@@ -99,9 +99,6 @@ constexpr bool deviation_table_in_order() {
 }
 static_assert(deviation_table_in_order(), "deviation rows must follow the enum's order");
 
-constexpr std::int64_t kMaxFrameCount = 1'000'000'000; // 1.3 years at 25 fps
-constexpr double kMaxValue = 2147483647.0;             // values must fit 32-bit integer readers
-
 struct Token {
     std::string_view text;
     std::size_t column; // 1-based

@@ -36,6 +36,12 @@ struct Writer::Impl {
 
     Impl(std::ostream& o, Header h, WriteOptions opts)
         : out(o), header(std::move(h)), options(opts) {
+        if (header.frame_count < 0 || header.frame_count > kMaxFrameCount)
+            throw std::invalid_argument(fmt::format("fap::Writer: frame count {} outside 0..{}",
+                                                    header.frame_count, kMaxFrameCount));
+        if (!(header.frame_rate > 0 && header.frame_rate <= 1000))
+            throw std::invalid_argument(
+                fmt::format("fap::Writer: frame rate {} outside (0, 1000]", header.frame_rate));
         std::string name = compatible_name(header.name);
         report.name_changed = name != header.name;
         report.version_changed = header.version != "2.1";
@@ -51,6 +57,9 @@ struct Writer::Impl {
 
     void put_value(double v) {
         const double rounded = std::round(v);
+        if (!(std::abs(rounded) <= kMaxValue))
+            throw std::invalid_argument(fmt::format(
+                "fap::Writer: value {} beyond the +/-{} that players read", v, kMaxValue));
         if (rounded != v) ++report.values_rounded;
         fmt::format_to(std::back_inserter(buffer), " {}", static_cast<std::int64_t>(rounded));
     }

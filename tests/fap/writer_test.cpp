@@ -172,6 +172,20 @@ TEST(Writer, RejectsFramesOutOfOrderOrBeyondTheCount) {
     EXPECT_THROW(writer.write(head_frame(2, 0, 0)), std::logic_error);
 }
 
+TEST(Writer, KeepsToWhatTheReaderAccepts) {
+    std::ostringstream out;
+    EXPECT_THROW(Writer(out, header(-1)), std::invalid_argument);
+    EXPECT_THROW(Writer(out, header(kMaxFrameCount + 1)), std::invalid_argument);
+    Header fast = header(1);
+    fast.frame_rate = 1001;
+    EXPECT_THROW(Writer(out, fast), std::invalid_argument);
+    EXPECT_TRUE(out.str().empty()); // nothing written before the header is known to be good
+
+    Writer writer(out, header(2));
+    writer.write(head_frame(0, 0, 2147483647.0));
+    EXPECT_THROW(writer.write(head_frame(1, 0, 2147483648.0)), std::invalid_argument);
+}
+
 TEST(Writer, FinishThrowsWhenTheStreamFails) {
     std::ostringstream out;
     Writer writer(out, header(2));

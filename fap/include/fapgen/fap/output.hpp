@@ -1,4 +1,6 @@
 // An output file that is complete or absent: written to a temporary beside it, renamed at commit.
+// Standard output ("-") and special files such as /dev/null or a FIFO receive the whole stream at
+// commit, from a temporary in the temporary directory.
 #pragma once
 
 #include <filesystem>
@@ -10,7 +12,6 @@ namespace fapgen::fap {
 
 class OutputFile {
 public:
-    // "-" writes to standard output, all at once at commit.
     // Throws std::runtime_error naming the path when the temporary cannot be created.
     explicit OutputFile(std::string path);
     ~OutputFile(); // removes the temporary unless committed
@@ -24,9 +25,12 @@ public:
     bool to_stdout() const { return path_ == "-"; }
 
 private:
+    void copy_out();
+
     std::string path_;
     std::filesystem::path temporary_;
     std::ofstream file_;
+    bool copy_at_commit_ = false;
     bool committed_ = false;
 };
 

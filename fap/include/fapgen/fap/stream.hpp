@@ -10,6 +10,10 @@
 
 namespace fapgen::fap {
 
+// Limits that the reader enforces and the writer keeps to.
+inline constexpr std::int64_t kMaxFrameCount = 1'000'000'000; // 1.3 years at 25 fps
+inline constexpr double kMaxValue = 2147483647.0; // values must fit 32-bit integer readers
+
 struct Header {
     std::string version = "2.1"; // kept as written ("2.0", "2.1", ...)
     std::string name = "fapgen";
