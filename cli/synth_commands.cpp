@@ -178,6 +178,11 @@ std::optional<Language> parse_language(std::string_view command, const std::stri
     return std::nullopt;
 }
 
+// The longest speech a stream may carry: a billion frames (the .fap limit) at 1000 fps. It
+// also keeps tick arithmetic (ticks x fps) far from overflow. Timing readers refuse times past
+// a day already; this bounds nominal timing too.
+constexpr Ticks kMaxSpeech = 1'000'000 * kTicksPerSecond;
+
 struct Utterance {
     std::vector<TimedWord> words;
     Ticks end = 0;
@@ -229,6 +234,11 @@ Utterance read_utterance(const UtteranceOptions& o, Language language,
         u.words.push_back(clock->place(std::move(w)));
     clock->finish(last);
     u.end = clock->end_of_speech();
+    if (u.end > kMaxSpeech)
+        throw error_at(last, "", 1, "speech-too-long",
+                       fmt::format("expected speech of at most {} s (11.6 days), found {:.1f} s",
+                                   kMaxSpeech / kTicksPerSecond,
+                                   static_cast<double>(u.end) / kTicksPerSecond));
     return u;
 }
 
@@ -262,7 +272,7 @@ int run_synth_command(const std::vector<std::string>& args) {
                    "to standard output unless -o names a file, which is complete or not written "
                    "at all. Input errors are reported as FILE:LINE:COL and exit with status 1."};
     UtteranceOptions uo;
-    std::string out_path = "-", head_text = "prosodic";
+    std::string out_path = "-", head_text = "prosodic", stream_name;
     int fps = 25;
     std::uint64_t seed = 0;
     uo.add(cl);
@@ -270,7 +280,10 @@ int run_synth_command(const std::vector<std::string>& args) {
                              "output .fap ('-' is standard output, the default)")(
         "fps", po::value(&fps)->default_value(25), "frames per second (1 to 1000)")(
         "seed", po::value(&seed), "random seed (default: rng.seed of the model, 1)")(
-        "head", po::value(&head_text)->default_value("prosodic"), head_mode_help().c_str());
+        "head", po::value(&head_text)->default_value("prosodic"), head_mode_help().c_str())(
+        "name", po::value(&stream_name),
+        "stream name in the header (default: the output file's name, or fapgen.fap on standard "
+        "output); with it, the bytes do not depend on where the stream is written");
     po::variables_map vm;
     if (auto exit = parse_command_line(cl, args, vm)) return *exit;
     if (auto exit = check_utterance_options(cl.command, uo)) return *exit;
@@ -293,8 +306,9 @@ int run_synth_command(const std::vector<std::string>& args) {
         const std::int64_t frame_count = FrameClock{fps}.frames_to_show(utterance.end);
 
         fap::Header header;
-        header.name =
-            out_path == "-" ? "fapgen.fap" : std::filesystem::path(out_path).filename().string();
+        header.name = !stream_name.empty() ? fap::compatible_name(stream_name)
+                      : out_path == "-"    ? "fapgen.fap"
+                                           : std::filesystem::path(out_path).filename().string();
         header.frame_rate = fps;
         header.frame_count = frame_count;
         fap::OutputFile output(out_path);
@@ -486,8 +500,8 @@ int run_analyze_command(const std::vector<std::string>& args) {
             throw error_at(
                 {stream_input.display_name(), 1, 1}, "", 1, "fractional-fps",
                 fmt::format("expected a whole number of frames per second, found {}", rate));
-        std::vector<std::optional<double>> head_pitch(
-            static_cast<std::size_t>(std::max<std::int64_t>(header.frame_count, 0)));
+        // Grown as frames arrive: the header's count alone is no reason to allocate.
+        std::vector<std::optional<double>> head_pitch;
         while (auto frame = reader.next()) {
             if (frame->index < 0) continue;
             auto k = static_cast<std::size_t>(frame->index);
@@ -515,11 +529,12 @@ int run_analyze_command(const std::vector<std::string>& args) {
 // ------------------------------------------------------------------------------------ model
 
 int run_model_command(const std::vector<std::string>& args) {
-    CommandLine cl{"model", "fapgen model [--model FILE]",
-                   "Prints the head-movement model's settings in the INI form --model reads, "
-                   "each with a comment saying where its number comes from (a table of the "
-                   "paper, or a decision of SPEC section 2). With --model, prints that file's "
-                   "settings merged over the defaults."};
+    CommandLine cl{
+        "model", "fapgen model [--model FILE]",
+        "Prints the head-movement model's settings in the INI form --model reads, "
+        "each with a comment saying where its number comes from (a table of the "
+        "paper, or fapgen's decision where it is silent). With --model, prints that file's "
+        "settings merged over the defaults."};
     std::string model_path;
     cl.options.add_options()("model", po::value(&model_path), "settings file to merge");
     po::variables_map vm;

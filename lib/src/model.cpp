@@ -153,12 +153,12 @@ std::vector<SettingInfo> build_setting_table() {
         add("avg", row + ": Avg = Table 3 mean average position", 4);
     }
     table.push_back({"interpolation", "power",
-                     "fapgen decision (SPEC 2: other (P,A) interpolated): inverse-distance "
+                     "fapgen decision (other (P,A) interpolated): inverse-distance "
                      "weighting power",
                      get_double<&ModelSettings::interpolation_power>,
                      set_double<&ModelSettings::interpolation_power>});
     table.push_back({"gain", "au_per_face_height",
-                     "SPEC 2 decision: head_pitch AU per face height of y (0.5 rad), as the "
+                     "fapgen decision: head_pitch AU per face height of y (0.5 rad), as the "
                      "authors' implementation",
                      get_double<&ModelSettings::gain_au_per_face_height>,
                      set_double<&ModelSettings::gain_au_per_face_height>});
@@ -166,16 +166,16 @@ std::vector<SettingInfo> build_setting_table() {
                      "fapgen decision: seconds per syllable without --timing (5 syllables/s)",
                      get_nominal, set_nominal});
     table.push_back({"stress", "lexicon",
-                     "Section 3 / SPEC 2: superlatives whose characters are stressed", get_lexicon,
+                     "paper, Section 3: superlatives whose characters are stressed", get_lexicon,
                      set_lexicon});
-    table.push_back({"tones", "yue_falling", "SPEC 2: Jyutping tone 4 (contour 21) falls",
+    table.push_back({"tones", "yue_falling", "Jyutping tone 4 (contour 21) falls",
                      get_tones<Language::yue>, set_tones<Language::yue>});
-    table.push_back({"tones", "cmn_falling", "SPEC 2: Pinyin tone 4 (contour 51) falls",
+    table.push_back({"tones", "cmn_falling", "Pinyin tone 4 (contour 51) falls",
                      get_tones<Language::cmn>, set_tones<Language::cmn>});
-    table.push_back({"random", "amp_min", "SPEC 2 decision: union of the Table 5 Amp ranges",
+    table.push_back({"random", "amp_min", "fapgen decision: union of the Table 5 Amp ranges",
                      get_double<&ModelSettings::random_amp_min>,
                      set_double<&ModelSettings::random_amp_min>});
-    table.push_back({"random", "amp_max", "SPEC 2 decision: union of the Table 5 Amp ranges",
+    table.push_back({"random", "amp_max", "fapgen decision: union of the Table 5 Amp ranges",
                      get_double<&ModelSettings::random_amp_max>,
                      set_double<&ModelSettings::random_amp_max>});
     table.push_back({"random", "avg",
@@ -183,7 +183,7 @@ std::vector<SettingInfo> build_setting_table() {
                      get_double<&ModelSettings::random_avg>,
                      set_double<&ModelSettings::random_avg>});
     table.push_back({"blend", "slope_limit",
-                     "SPEC 2 decision: share of the steepest slope Amp*2pi/duration of the two "
+                     "fapgen decision: share of the steepest slope Amp*2pi/duration of the two "
                      "PWs a blended step may use",
                      get_double<&ModelSettings::blend_slope_limit>,
                      set_double<&ModelSettings::blend_slope_limit>});
@@ -193,7 +193,7 @@ std::vector<SettingInfo> build_setting_table() {
                      get_double<&ModelSettings::blend_peak_margin>,
                      set_double<&ModelSettings::blend_peak_margin>});
     table.push_back({"rng", "seed",
-                     "SPEC 2 decision: fixed default seed (std::mt19937_64); --seed overrides",
+                     "fapgen decision: fixed default seed (std::mt19937_64); --seed overrides",
                      get_seed, set_seed});
     return table;
 }
@@ -258,7 +258,7 @@ std::string format_model_file(const ModelSettings& settings) {
     std::string out =
         "# The head-movement model of Zhang, Wu, Meng and Cai, as fapgen uses it.\n"
         "# Edit a copy and pass it with --model FILE; every key is optional.\n"
-        "# Sources: the paper's tables, or a decision of SPEC section 2 (see docs/model.md).\n";
+        "# Sources: the paper's tables, or fapgen's decision where it is silent (docs/model.md).\n";
     std::string section;
     for (const SettingInfo& s : setting_table()) {
         if (s.section != section) {
@@ -311,6 +311,29 @@ std::optional<SettingProblem> check_settings(const ModelSettings& s) {
     if (!(s.blend_slope_limit > 0))
         return problem("blend.slope_limit",
                        fmt::format("expected a positive share, found {}", s.blend_slope_limit));
+    // Every head position the settings allow must fit the integers players read.
+    auto extreme_au = [&](double amp_max, double avg) {
+        return (amp_max + std::abs(avg)) * s.gain_au_per_face_height;
+    };
+    constexpr double kMaxAu = 2147483647.0;
+    for (std::size_t i = 0; i < s.points.size(); ++i)
+        if (!(extreme_au(s.points[i].amp_max, s.points[i].avg) <= kMaxAu))
+            return problem("gain.au_per_face_height",
+                           fmt::format("expected a gain that keeps head_pitch within +/-{} AU, "
+                                       "found {} (point{} reaches {:.0f} AU)",
+                                       kMaxAu, s.gain_au_per_face_height, i + 1,
+                                       extreme_au(s.points[i].amp_max, s.points[i].avg)));
+    if (!(extreme_au(s.random_amp_max, s.random_avg) <= kMaxAu))
+        return problem("gain.au_per_face_height",
+                       fmt::format("expected a gain that keeps head_pitch within +/-{} AU, "
+                                   "found {} (the random baseline reaches {:.0f} AU)",
+                                   kMaxAu, s.gain_au_per_face_height,
+                                   extreme_au(s.random_amp_max, s.random_avg)));
+    constexpr Ticks kLongestNominal = 10 * kTicksPerSecond;
+    if (s.nominal_syllable > kLongestNominal)
+        return problem("timing.nominal_syllable",
+                       fmt::format("expected a syllable of at most 10 s, found {}",
+                                   text::format_seconds(s.nominal_syllable)));
     return std::nullopt;
 }
 

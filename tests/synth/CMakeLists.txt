@@ -13,7 +13,8 @@ set(cli_cases example-validates determinism head-none head-random model-roundtri
               nominal-timing analyze-example model-errors
               error-pa-range error-pa-negative error-missing-syllables error-unknown-tone
               error-missing-tone error-count-short error-count-long error-label-mismatch
-              error-overlap error-backward error-model-value)
+              error-overlap error-backward error-model-value error-model-gain
+              error-timing-far)
 foreach(case ${cli_cases})
   add_test(NAME synth.cli.${case}
            COMMAND ${CMAKE_COMMAND} -DFAPGEN=$<TARGET_FILE:fapgen> -DCASE=${case}
