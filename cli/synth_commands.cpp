@@ -14,6 +14,7 @@
 #include "json.hpp"
 #include "options.hpp"
 
+#include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <fmt/format.h>
@@ -274,12 +275,13 @@ int run_synth_command(const std::vector<std::string>& args) {
     UtteranceOptions uo;
     std::string out_path = "-", head_text = "prosodic", stream_name;
     int fps = 25;
-    std::uint64_t seed = 0;
+    std::string seed_text; // parsed here: Boost would take "-1" as 2^64 - 1
     uo.add(cl);
     cl.options.add_options()("output,o", po::value(&out_path)->default_value("-"),
                              "output .fap ('-' is standard output, the default)")(
         "fps", po::value(&fps)->default_value(25), "frames per second (1 to 1000)")(
-        "seed", po::value(&seed), "random seed (default: rng.seed of the model, 1)")(
+        "seed", po::value(&seed_text),
+        "random seed, 0 to 18446744073709551615 (default: rng.seed of the model, 1)")(
         "head", po::value(&head_text)->default_value("prosodic"), head_mode_help().c_str())(
         "name", po::value(&stream_name),
         "stream name in the header (default: the output file's name, or fapgen.fap on standard "
@@ -295,6 +297,19 @@ int run_synth_command(const std::vector<std::string>& args) {
                                                   choices(head_mode_table()), head_text));
         return kExitTrouble;
     }
+    std::optional<std::uint64_t> seed;
+    if (!seed_text.empty()) {
+        std::uint64_t value = 0;
+        auto [end, ec] =
+            std::from_chars(seed_text.data(), seed_text.data() + seed_text.size(), value);
+        if (ec != std::errc{} || end != seed_text.data() + seed_text.size()) {
+            print_usage_error(cl.command, fmt::format("--seed: expected a whole number from 0 to "
+                                                      "18446744073709551615, found '{}'",
+                                                      seed_text));
+            return kExitTrouble;
+        }
+        seed = value;
+    }
     if (fps < 1 || fps > 1000) {
         print_usage_error(cl.command, fmt::format("--fps: expected 1 to 1000, found {}", fps));
         return kExitTrouble;
@@ -302,7 +317,7 @@ int run_synth_command(const std::vector<std::string>& args) {
     try {
         ModelSettings settings = load_settings(uo.model_path);
         Utterance utterance = read_utterance(uo, *language, settings);
-        SynthesisOptions options{*mode, *language, fps, vm.count("seed") ? seed : settings.seed};
+        SynthesisOptions options{*mode, *language, fps, seed.value_or(settings.seed)};
         const std::int64_t frame_count = FrameClock{fps}.frames_to_show(utterance.end);
 
         fap::Header header;
