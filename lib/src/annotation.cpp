@@ -3,6 +3,7 @@
 #include "fapgen/synth/readings.hpp"
 #include "text.hpp"
 
+#include <algorithm>
 #include <fmt/format.h>
 #include <utility>
 
@@ -57,6 +58,7 @@ struct AnnotationReader::Impl {
     Language language;
     const ModelSettings& settings;
     std::size_t line_number = 0;
+    std::size_t last_line_size = 0; // for "the annotation ended here"
     std::size_t words = 0;
 
     Error error(const std::string& line, std::size_t column, std::size_t span, std::string code,
@@ -131,6 +133,7 @@ struct AnnotationReader::Impl {
         std::string line;
         while (text::read_line(in, line)) {
             ++line_number;
+            last_line_size = line.size();
             std::string_view content = line;
             if (auto hash = content.find('#'); hash != std::string_view::npos)
                 content = content.substr(0, hash);
@@ -144,8 +147,15 @@ struct AnnotationReader::Impl {
             word.index = words++;
             word.pleasure = read_share(line, tokens, 1, "P");
             word.arousal = read_share(line, tokens, 2, "A");
-            if (tokens.size() < 4) // no syllables written: the characters' Unihan readings
+            if (tokens.size() < 4) { // no syllables written: the characters' Unihan readings
                 word.syllables = syllables_from_characters(word, language);
+                if (word.syllables.empty()) // punctuation only: nothing to time or nod on
+                    throw error(line, tokens[0].column, tokens[0].text.size(), "missing-syllables",
+                                fmt::format("expected a PW with at least one syllable (characters "
+                                            "with readings, or syllables after P and A), found "
+                                            "'{}' without a sounded character",
+                                            tokens[0].text));
+            }
             for (std::size_t i = 3; i < tokens.size(); ++i)
                 word.syllables.push_back(read_syllable(line, tokens[i]));
             apply_stress_lexicon(word, settings.stress_lexicon);
@@ -170,7 +180,8 @@ const std::string& AnnotationReader::file_name() const {
     return impl_->file;
 }
 SourceLocation AnnotationReader::end_location() const {
-    return {impl_->file, impl_->line_number, 0};
+    // An empty stream ends at line 1, column 1; otherwise just after the last line's text.
+    return {impl_->file, std::max<std::size_t>(impl_->line_number, 1), impl_->last_line_size + 1};
 }
 
 std::vector<ProsodicWord> read_annotation(std::istream& in, const std::string& file_name,
@@ -180,7 +191,7 @@ std::vector<ProsodicWord> read_annotation(std::istream& in, const std::string& f
     while (auto word = reader.next())
         words.push_back(std::move(*word));
     if (words.empty())
-        throw error_at({file_name, reader.end_location().line, 0}, "", 1, "no-words",
+        throw error_at(reader.end_location(), "", 1, "no-words",
                        "expected at least one prosodic word ('TEXT P A SYLLABLE...'), found none");
     return words;
 }

@@ -93,6 +93,27 @@ TEST(Annotation, ErrorsPointAtTheOffendingToken) {
     EXPECT_EQ(e.code, "no-words");
 }
 
+// Found by tests/timing/property_test.cpp.
+TEST(Annotation, EmptyAnnotationErrorIsAtTheEndOfTheFile) {
+    auto e = error_of(""); // was line 0, column 0
+    EXPECT_EQ(e.line, 1u);
+    EXPECT_EQ(e.column, 1u);
+    EXPECT_EQ(e.code, "no-words");
+    e = error_of("# nothing\n# at all"); // was column 0
+    EXPECT_EQ(e.line, 2u);
+    EXPECT_EQ(e.column, 9u);
+}
+
+TEST(Annotation, WordOfPunctuationAloneIsAnError) {
+    // No syllable to time or nod on: the pipeline indexed an empty vector (a crash).
+    auto e = error_of("太平 0 0 taai3 ping4\n\xE3\x80\x81 0 0\n");
+    EXPECT_EQ(e.line, 2u);
+    EXPECT_EQ(e.column, 1u);
+    EXPECT_EQ(e.code, "missing-syllables");
+    e = error_of("!! 0 0\n");
+    EXPECT_EQ(e.code, "missing-syllables");
+}
+
 TEST(Annotation, MandarinAcceptsNeutralToneAndUmlaut) {
     auto words = parse_pw("女的 0 0 nü3 de5\n", Language::cmn);
     EXPECT_EQ(words[0].syllables[0].base, "nü");

@@ -125,7 +125,29 @@ INSTANTIATE_TEST_SUITE_P(
                 "1:1: error: ", "expected 'taai3' to last at most 5 s, found 21 s"},
         // Audacity (synth's reader) gets the shared plausibility checks too
         BadFile{"audacity_ms", "audacity", "0\t300\tsil\n300\t510\ttaai3\n",
-                "2:9: error: ", "as milliseconds it would last 0.21 s"}),
+                "2:9: error: ", "as milliseconds it would last 0.21 s"},
+        // Found by tests/timing/property_test.cpp: an empty Audacity file read as empty timing
+        BadFile{"audacity_empty", "audacity", "", "1:1: error: ",
+                "expected 'start<TAB>end<TAB>label' lines (Audacity label, seconds), found none"},
+        BadFile{"audacity_spectral_only", "audacity", "\\\t100\t200\n",
+                "1:10: error: ", "found none"},
+        // ... a lone 'sil' viseme gave a timing without segments
+        BadFile{"polly_lone_sil", "polly", "{\"time\":0,\"type\":\"viseme\",\"value\":\"sil\"}\n",
+                "1:41: error: ", "found only 'sil' visemes at 0 ms"},
+        // ... 17-digit milliseconds overflowed 64 bits when converted to 100 ns
+        BadFile{"polly_huge_time", "polly",
+                "{\"time\":99999999999999999,\"type\":\"word\",\"value\":\"a\"}\n",
+                "1:9: error: ", "expected \"time\" as whole milliseconds >= 0"},
+        // ... times of thousands of years overflowed the frame arithmetic; durations added up
+        // past 64 bits
+        BadFile{"audacity_past_latest", "audacity", "0\t99999999999\tsil\n", "1:15: error: ",
+                "expected times up to 86400 s, found 'sil' ending at 99999999999 s"},
+        BadFile{"htk_past_latest", "htk", "0 99999999999999999 sil\n",
+                "1:21: error: ", "expected times up to 86400 s"},
+        BadFile{"pho_past_latest", "pho", "_ 50000000\n_ 50000000\n",
+                "2:3: error: ", "expected times up to 86400 s, found '_' ending at 100000 s"},
+        BadFile{"list_past_latest", "syllable-list", "taai 99999999999 210 1 3 0 0 0.5 0\n",
+                "1:6: error: ", "expected times up to 86400 s"}),
     [](const auto& test) { return std::string(test.param.name); });
 
 } // namespace

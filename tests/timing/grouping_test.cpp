@@ -1,6 +1,7 @@
 // Phone-level timing grouped into the annotation's syllables: exact syllable times, the phones
 // kept, the notations recognised, and errors naming the syllable and the phones.
 #include "fapgen/synth/phone_grouping.hpp"
+#include "fapgen/synth/timing_input.hpp"
 #include "timing_test_support.hpp"
 
 #include <gtest/gtest.h>
@@ -185,6 +186,22 @@ TEST(Grouping, ImpossibleGroupingNamesTheSyllableAndThePhones) {
                   group_phones(extra, s, Language::yue);
               }).find("p.lab:5:1: error: expected no phones after the last syllable 'ping4'"),
               std::string::npos);
+}
+
+// Found by tests/timing/property_test.cpp: grouping against no syllables named the last one of
+// an empty list (undefined behaviour, a std::bad_alloc in practice).
+TEST(Grouping, PhonesWithoutSyllablesAreAnError) {
+    std::string e = error_of([] { group_phones(phones({{1000000, "t"}}), {}, Language::yue); });
+    EXPECT_NE(e.find("p.lab:1:1: error: expected no phones after no syllables, found 't'"),
+              std::string::npos)
+        << e;
+}
+
+// ... and a timing of silences alone, without --pw, gave an error at line 0 of no file.
+TEST(Grouping, TimingOfSilencesAloneCarriesNoAnnotation) {
+    std::string e = error_of(
+        [] { annotation_from_timing(read_text("0\t1\tsil\n1\t2\tsp\n", "s.txt"), Language::yue); });
+    EXPECT_EQ(e.rfind("s.txt:2:5: error: expected annotated syllables", 0), 0u) << e;
 }
 
 } // namespace

@@ -2,6 +2,7 @@
 #include "../text.hpp"
 #include "timing_readers.hpp"
 
+#include <algorithm>
 #include <fmt/format.h>
 
 namespace fapgen::synth {
@@ -72,8 +73,10 @@ Timing read_audacity(std::istream& in, const std::string& file_name) {
     std::size_t line_number = 0;
     Ticks previous_end = 0;
     std::size_t previous_line = 0;
+    std::string last_line; // for "found none" at the end
     while (text::read_line(in, line)) {
         ++line_number;
+        last_line = line;
         if (line.find_first_not_of(" \t") == std::string::npos) continue;
         if (line.front() == '\\') continue; // spectral-selection row of the label above
         auto error = [&](std::size_t column, std::size_t span, std::string code,
@@ -125,6 +128,11 @@ Timing read_audacity(std::istream& in, const std::string& file_name) {
     if (in.bad())
         throw error_at({file_name, line_number, 0}, "", 1, "read-error",
                        "expected readable text, found an I/O error");
+    if (timing.segments.empty()) // as the other readers: just after the last line
+        throw error_at({file_name, std::max<std::size_t>(line_number, 1), last_line.size() + 1},
+                       last_line, 1, "empty-timing",
+                       "expected 'start<TAB>end<TAB>label' lines (Audacity label, seconds), "
+                       "found none");
     return timing;
 }
 

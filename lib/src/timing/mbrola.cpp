@@ -71,6 +71,11 @@ Timing read_pho(std::istream& in, const std::string& file_name, const TimingOpti
                     n, tokens[i + 1].column, tokens[i + 1].text.size(), "bad-pitch",
                     fmt::format("expected a pitch in Hz > 0, found '{}'", tokens[i + 1].text));
         }
+        // Durations add up: stop at the latest time, before the sum could overflow.
+        if (*duration > options.latest_time - now)
+            throw source.error(
+                n, tokens[1].column, tokens[1].text.size(), "implausible-time",
+                late_time_message(phone.text, now + *duration, "milliseconds", options));
         add_segment(timing, now, now + *duration, std::string(phone.text), source, n, phone.column);
         now += *duration;
     }

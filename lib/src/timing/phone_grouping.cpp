@@ -547,15 +547,15 @@ Timing group_phones(const Timing& phones, const std::vector<ExpectedSyllable>& s
         if (m.furthest_syllable == syllables.size()) {
             std::size_t extra = m.skip_silence(m.furthest_phone);
             const TimedSegment& s = seg[std::min(extra, seg.size() - 1)];
+            std::string after = "no syllables";
+            if (!syllables.empty())
+                after = fmt::format("the last syllable '{}'{}", syllables.back().text,
+                                    syllables.back().position.empty()
+                                        ? ""
+                                        : " (" + syllables.back().position + ")");
             throw error_at(s.where, s.source_line, std::max<std::size_t>(1, s.label.size()),
                            "grouping-mismatch",
-                           fmt::format("expected no phones after the last syllable '{}'{}, found "
-                                       "'{}'",
-                                       syllables.back().text,
-                                       syllables.back().position.empty()
-                                           ? ""
-                                           : " (" + syllables.back().position + ")",
-                                       s.label));
+                           fmt::format("expected no phones after {}, found '{}'", after, s.label));
         }
         const ExpectedSyllable& syllable = syllables[m.furthest_syllable];
         std::string found;

@@ -75,7 +75,9 @@ Mark read_mark(const SourceText& source, std::size_t n) {
                                        type.text));
     mark.type = info->type;
     const json_line::Value& time = required(o, "time", json_line::Value::Kind::number, source, n);
-    std::optional<Ticks> ticks = integer_ticks(time.text);
+    // Whole milliseconds, read as the other millisecond formats read them (so as many digits).
+    std::optional<Ticks> ticks =
+        is_unsigned_integer(time.text) ? milliseconds_to_ticks(time.text) : std::nullopt;
     if (!ticks) {
         bool fraction = time.text.find_first_of(".eE") != std::string::npos && time.text[0] != '-';
         throw source.error(n, time.column, time.span, "bad-time",
@@ -85,7 +87,7 @@ Mark read_mark(const SourceText& source, std::size_t n) {
                                                   "milliseconds)"
                                                 : ""));
     }
-    mark.time = *ticks * kTicksPerMillisecond;
+    mark.time = *ticks;
     const json_line::Value& value = required(o, "value", json_line::Value::Kind::string, source, n);
     mark.value = value.text;
     mark.value_column = value.column;
@@ -183,6 +185,11 @@ Timing read_polly(std::istream& in, const std::string& file_name, const TimingOp
             add_segment(timing, m.time, next, "sil", source, m.line, m.value_column + 1);
         }
     }
+    if (timing.segments.empty()) // 'sil' visemes at one time: no mark tells where they end
+        throw source.error_at_end("empty-timing",
+                                  fmt::format("expected word or viseme speech marks that span some "
+                                              "time, found only 'sil' visemes at {} ms",
+                                              timed.back()->time / kTicksPerMillisecond));
     // A word keeps the visemes spoken within it, for lip synchronisation.
     if (!words.empty())
         for (TimedSegment& s : timing.segments)

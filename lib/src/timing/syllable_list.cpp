@@ -1,4 +1,4 @@
-// The original system's input (SPEC §2): one syllable per line,
+// The original system's input: one syllable per line,
 //   syllable pause dur pw_boundary tone stressed P A D
 // `pause` is the silence before the syllable and `dur` the syllable's duration, both in
 // milliseconds; pw_boundary 1 starts a prosodic word; tone a digit; stressed 0/1; P and A in
@@ -157,6 +157,12 @@ Timing read_syllable_list(std::istream& in, const std::string& file_name,
                                            kColumnNames[c], was[k], word_line, t[c].text));
                 }
         }
+        // Pauses and durations add up: stop at the latest time, before the sum could overflow.
+        if (*pause_ticks > options.latest_time - now ||
+            *dur_ticks > options.latest_time - now - *pause_ticks)
+            throw fail(*pause_ticks > options.latest_time - now ? pause : dur, "implausible-time",
+                       late_time_message(t[syllable].text, now + *pause_ticks + *dur_ticks,
+                                         "milliseconds", options));
         if (*pause_ticks > 0)
             add_segment(timing, now, now + *pause_ticks, "sil", source, n, t[pause].column);
         now += *pause_ticks;

@@ -54,12 +54,14 @@ std::vector<ProsodicWord> annotation_from_timing(const Timing& timing, Language 
         w.text += (w.text.empty() ? "" : " ") + syllable.base;
         w.syllables.push_back(std::move(syllable));
     }
-    if (words.empty())
-        throw error_at(
-            {timing.segments.empty() ? std::string() : timing.segments[0].where.file, 0, 0}, "", 1,
-            "missing-annotation",
-            "expected annotated syllables (the syllable-list format), found only "
-            "silences: give --pw");
+    if (words.empty()) {
+        // At the last silence, or at the start of a timing without segments.
+        const TimedSegment* last = timing.segments.empty() ? nullptr : &timing.segments.back();
+        throw error_at(last ? last->where : SourceLocation{"", 1, 1}, last ? last->source_line : "",
+                       1, "missing-annotation",
+                       "expected annotated syllables (the syllable-list format), found only "
+                       "silences: give --pw");
+    }
     return words;
 }
 

@@ -155,6 +155,12 @@ std::string bad_time_message(std::string_view what, std::string_view token, std:
                        unit == "100 ns" ? "an integer of 100 ns" : unit, token, hint);
 }
 
+std::string late_time_message(std::string_view label, Ticks time, std::string_view unit,
+                              const TimingOptions& options) {
+    return fmt::format("expected times up to {}, found '{}' ending at {} (times read as {})",
+                       seconds_text(options.latest_time), label, seconds_text(time), unit);
+}
+
 void add_segment(Timing& timing, Ticks start, Ticks end, std::string label,
                  const SourceText& source, std::size_t line, std::size_t label_column) {
     TimedSegment segment;
@@ -221,6 +227,9 @@ void check_plausible_timing(const Timing& timing, std::string_view unit,
                                 fmt::format("expected times >= 0, found '{}' starting at {}{}",
                                             s.label, seconds_text(s.start),
                                             unit_hint(0, unit, options)));
+        if (s.end > options.latest_time)
+            throw segment_error(s, "implausible-time",
+                                timing_text::late_time_message(s.label, s.end, unit, options));
         if (s.end < s.start)
             throw segment_error(
                 s, "backward-interval",

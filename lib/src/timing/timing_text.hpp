@@ -55,6 +55,10 @@ std::string seconds_text(Ticks ticks);
 // The message for a token that is not a number of `unit`: says what would fit instead.
 std::string bad_time_message(std::string_view what, std::string_view token, std::string_view unit);
 
+// The message for a time past options.latest_time: "expected times up to 86400 s, ...".
+std::string late_time_message(std::string_view label, Ticks time, std::string_view unit,
+                              const TimingOptions& options);
+
 // Adds a segment, keeping the label's column as `where` (pairing messages point at labels).
 void add_segment(Timing& timing, Ticks start, Ticks end, std::string label,
                  const SourceText& source, std::size_t line, std::size_t label_column);

@@ -28,8 +28,8 @@ struct TimedPhone {
     SourceLocation where; // where the phone was read
 };
 
-// What the original system's one-syllable-per-line list carries besides times (SPEC §2;
-// docs/timing-formats.md, "syllable-list").
+// What the original system's one-syllable-per-line list carries besides times
+// (docs/timing-formats.md, "syllable-list").
 struct SyllableAnnotation {
     bool starts_word = false; // pw_boundary: this syllable begins a prosodic word
     int tone = 0;
@@ -70,6 +70,9 @@ struct TimingOptions {
     Ticks longest_segment = 5 * kTicksPerSecond;   // a non-silent segment longer is an error
     Ticks shortest_segment = kTicksPerMillisecond; // a non-silent segment shorter is an error
     Ticks shortest_listed_syllable = 20 * kTicksPerMillisecond; // syllable-list `dur`
+    // A time later is an error, silences included: it keeps frame arithmetic in 64 bits at
+    // any frame rate and a stream's length bounded.
+    Ticks latest_time = 24 * 3600 * kTicksPerSecond;
 };
 
 struct TimingFormat {
