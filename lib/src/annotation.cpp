@@ -133,6 +133,8 @@ struct AnnotationReader::Impl {
         std::string line;
         while (text::read_line(in, line)) {
             ++line_number;
+            // A byte-order mark (as Windows editors save UTF-8) is not part of the first PW.
+            if (line_number == 1 && line.starts_with("\xEF\xBB\xBF")) line.erase(0, 3);
             last_line_size = line.size();
             std::string_view content = line;
             if (auto hash = content.find('#'); hash != std::string_view::npos)

@@ -57,6 +57,18 @@ TEST(Annotation, StressLexiconMarksItsCharactersOneToOne) {
     EXPECT_FALSE(words[2].syllables[0].stressed);
 }
 
+TEST(Annotation, ByteOrderMarkIsNotPartOfTheFirstWord) {
+    auto words = parse_pw("\xEF\xBB\xBF好最 0 0.5 hou2 zeoi3\n");
+    ASSERT_EQ(words.size(), 1u);
+    EXPECT_EQ(words[0].text, "好最");
+    EXPECT_FALSE(words[0].syllables[0].stressed);
+    EXPECT_TRUE(words[0].syllables[1].stressed);      // 最 is still found in the lexicon
+    EXPECT_EQ(words[0].syllables[1].column, 19u);     // columns as an editor shows them
+    auto read = parse_pw("\xEF\xBB\xBF最好 0 0.5\n"); // readings from the characters
+    ASSERT_EQ(read[0].syllables.size(), 2u);
+    EXPECT_EQ(read[0].syllables[0].text, "zeoi3");
+}
+
 TEST(Annotation, LexiconIsASetting) {
     ModelSettings settings;
     settings.stress_lexicon = {"好"};
