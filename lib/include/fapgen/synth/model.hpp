@@ -1,5 +1,6 @@
 // The head-movement model of Zhang, Wu, Meng and Cai, with every number a setting whose default
-// is the paper's value (or fapgen's decision where the paper is silent), and the enums that select what it does.
+// is the paper's value (or fapgen's decision where the paper is silent), and the enums that select
+// what it does.
 #pragma once
 
 #include "fapgen/synth/timing.hpp"
