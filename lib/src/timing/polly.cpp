@@ -155,9 +155,14 @@ Timing read_polly(std::istream& in, const std::string& file_name, const TimingOp
         throw source.error_at_end("empty-timing",
                                   "expected word or viseme speech marks, found none");
 
+    // Marks are in time order, so the visemes are too: look them up by binary search, since
+    // a long text has tens of thousands of them.
+    std::vector<Ticks> sil_times;
+    for (const Mark* v : visemes)
+        if (is_sil(*v)) sil_times.push_back(v->time);
     auto first_sil_after = [&](Ticks t, Ticks before) -> std::optional<Ticks> {
-        for (const Mark* v : visemes)
-            if (is_sil(*v) && v->time > t && v->time < before) return v->time;
+        auto it = std::upper_bound(sil_times.begin(), sil_times.end(), t);
+        if (it != sil_times.end() && *it < before) return *it;
         return std::nullopt;
     };
     Timing timing;
@@ -192,12 +197,17 @@ Timing read_polly(std::istream& in, const std::string& file_name, const TimingOp
                                               timed.back()->time / kTicksPerMillisecond));
     // A word keeps the visemes spoken within it, for lip synchronisation.
     if (!words.empty())
-        for (TimedSegment& s : timing.segments)
-            for (const Mark* v : visemes)
-                if (!is_sil(*v) && v->time >= s.start && v->time < s.end &&
-                    !is_silence_label(s.label))
-                    s.phones.push_back(
-                        {v->time, v->time, v->value, {file_name, v->line, v->value_column + 1}});
+        for (TimedSegment& s : timing.segments) {
+            if (is_silence_label(s.label)) continue;
+            auto v = std::lower_bound(visemes.begin(), visemes.end(), s.start,
+                                      [](const Mark* m, Ticks t) { return m->time < t; });
+            for (; v != visemes.end() && (*v)->time < s.end; ++v)
+                if (!is_sil(**v))
+                    s.phones.push_back({(*v)->time,
+                                        (*v)->time,
+                                        (*v)->value,
+                                        {file_name, (*v)->line, (*v)->value_column + 1}});
+        }
     for (TimedSegment& s : timing.segments)
         for (std::size_t k = 0; k < s.phones.size(); ++k)
             s.phones[k].end = k + 1 < s.phones.size() ? s.phones[k + 1].start : s.end;
