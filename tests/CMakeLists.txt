@@ -5,6 +5,11 @@ include(GoogleTest)
 set(FAPGEN_CORPUS_DIR "${PROJECT_SOURCE_DIR}/../shared/fap-corpus" CACHE PATH
     "Folder of real-world .fap files used by the corpus tests")
 
+# Shared by the property tests: mutations of valid inputs.
+add_library(fapgen_test_support STATIC support/mutation.cpp)
+target_include_directories(fapgen_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+fapgen_target_defaults(fapgen_test_support)
+
 add_subdirectory(fap)
 add_subdirectory(synth)
 add_subdirectory(bench)

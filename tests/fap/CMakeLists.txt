@@ -12,7 +12,7 @@ add_executable(fap_tests
   writer_test.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/../../cli/json.cpp)
 target_include_directories(fap_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../../cli)
-target_link_libraries(fap_tests PRIVATE fapgen::fap GTest::gtest_main)
+target_link_libraries(fap_tests PRIVATE fapgen::fap fapgen_test_support GTest::gtest_main)
 target_compile_definitions(fap_tests PRIVATE FAPGEN_CORPUS_DIR="${FAPGEN_CORPUS_DIR}")
 fapgen_target_defaults(fap_tests)
 gtest_discover_tests(fap_tests TEST_PREFIX "fap." DISCOVERY_TIMEOUT 30)

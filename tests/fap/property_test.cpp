@@ -2,6 +2,7 @@
 // mutations of valid streams either parse or throw fapgen::Error with a real location. What
 // parses also converts and reads back. Fixed seeds; FAPGEN_PROPERTY_SEED and
 // FAPGEN_PROPERTY_SCALE (a multiplier on the iteration counts) run it longer or elsewhere.
+#include "mutation.hpp"
 #include "support.hpp"
 
 #include <chrono>
@@ -125,97 +126,36 @@ std::vector<std::string> seeds(std::mt19937_64& rng) {
     return out;
 }
 
-std::vector<std::string> split_lines(const std::string& s) {
-    std::vector<std::string> lines;
-    std::size_t start = 0;
-    while (start < s.size()) {
-        std::size_t end = s.find('\n', start);
-        if (end == std::string::npos) end = s.size() - 1;
-        lines.push_back(s.substr(start, end - start + 1));
-        start = end + 1;
-    }
-    return lines;
-}
+// What matters to the .fap grammar, and numbers at and beyond its limits.
+const fapgen::test::MutationTokens kTokens{
+    {"\n",
+     "\r\n",
+     "\r",
+     "\t",
+     " ",
+     "  ",
+     "#",
+     "0",
+     "1",
+     "-",
+     "+",
+     ".",
+     "e",
+     "9",
+     "nan",
+     "inf",
+     "1e999",
+     "-0",
+     "\xEF\xBB\xBF",
+     std::string(1, '\0'),
+     "\xff",
+     "2147483648",
+     "99999999999999999999"},
+    {"2147483647", "2147483648", "-2147483648", "99999999999999999999", "1e999", "nan", "inf", "-0",
+     "-1", "0.5", "1e-9", "9223372036854775807", "1000000000", "1000000001", "0x10"}};
 
-std::string mutate(std::string s, std::mt19937_64& rng) {
-    static const std::vector<std::string> interesting{"\n",
-                                                      "\r\n",
-                                                      "\r",
-                                                      "\t",
-                                                      " ",
-                                                      "  ",
-                                                      "#",
-                                                      "0",
-                                                      "1",
-                                                      "-",
-                                                      "+",
-                                                      ".",
-                                                      "e",
-                                                      "9",
-                                                      "nan",
-                                                      "inf",
-                                                      "1e999",
-                                                      "-0",
-                                                      "\xEF\xBB\xBF",
-                                                      std::string(1, '\0'),
-                                                      "\xff",
-                                                      "2147483648",
-                                                      "99999999999999999999"};
-    auto pick = [&](std::size_t n) { return n == 0 ? 0 : static_cast<std::size_t>(rng() % n); };
-    const int edits = 1 + static_cast<int>(rng() % 4);
-    for (int e = 0; e < edits; ++e) {
-        switch (rng() % 9) {
-        case 0: // flip a byte
-            if (!s.empty()) s[pick(s.size())] = static_cast<char>(rng() % 256);
-            break;
-        case 1: // flip a bit
-            if (!s.empty()) s[pick(s.size())] ^= static_cast<char>(1u << (rng() % 8));
-            break;
-        case 2: // insert something that matters to the grammar
-            s.insert(pick(s.size() + 1), interesting[pick(interesting.size())]);
-            break;
-        case 3: // delete a range
-            if (!s.empty()) {
-                const std::size_t at = pick(s.size());
-                s.erase(at, 1 + pick(std::min<std::size_t>(16, s.size() - at)));
-            }
-            break;
-        case 4: // truncate
-            s.resize(pick(s.size() + 1));
-            break;
-        case 5:   // duplicate a line
-        case 6: { // delete a line
-            auto lines = split_lines(s);
-            if (lines.empty()) break;
-            const std::size_t i = pick(lines.size());
-            if (rng() % 2 == 0 && e % 2 == 0)
-                lines.insert(lines.begin() + static_cast<std::ptrdiff_t>(i), lines[i]);
-            else
-                lines.erase(lines.begin() + static_cast<std::ptrdiff_t>(i));
-            s.clear();
-            for (const auto& l : lines)
-                s += l;
-            break;
-        }
-        case 7: { // swap two lines
-            auto lines = split_lines(s);
-            if (lines.size() < 2) break;
-            std::swap(lines[pick(lines.size())], lines[pick(lines.size())]);
-            s.clear();
-            for (const auto& l : lines)
-                s += l;
-            break;
-        }
-        default: // replace a token-sized run with a random number
-            if (!s.empty()) {
-                const std::size_t at = pick(s.size());
-                s.replace(at, std::min<std::size_t>(1 + pick(4), s.size() - at),
-                          std::to_string(static_cast<long long>(rng() % 200000) - 100000));
-            }
-            break;
-        }
-    }
-    return s;
+std::string mutate(const std::string& s, std::mt19937_64& rng) {
+    return fapgen::test::mutate(s, rng, kTokens);
 }
 
 class Property : public ::testing::Test {

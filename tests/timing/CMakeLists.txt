@@ -3,7 +3,7 @@ add_executable(timing_tests
   errors_test.cpp
   grouping_test.cpp
   property_test.cpp)
-target_link_libraries(timing_tests PRIVATE fapgen::synth GTest::gtest_main)
+target_link_libraries(timing_tests PRIVATE fapgen::synth fapgen_test_support GTest::gtest_main)
 target_compile_definitions(timing_tests PRIVATE
   FAPGEN_TIMING_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   FAPGEN_EXAMPLES="${PROJECT_SOURCE_DIR}/examples")
