@@ -14,6 +14,11 @@ struct BadFile {
     const char* says;    // part of the message
 };
 
+// Test names and failure messages show the case, not its bytes.
+void PrintTo(const BadFile& bad, std::ostream* out) {
+    *out << bad.name;
+}
+
 class ReaderError : public ::testing::TestWithParam<BadFile> {};
 
 TEST_P(ReaderError, IsLocatedAndSaysWhatWasSeen) {

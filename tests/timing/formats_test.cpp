@@ -22,6 +22,11 @@ struct Sample {
     bool has_trailing_silence; // Polly marks and the syllable list end with the last syllable
 };
 
+// Test names and failure messages show the sample, not its bytes.
+void PrintTo(const Sample& sample, std::ostream* out) {
+    *out << sample.file;
+}
+
 class EachFormat : public ::testing::TestWithParam<Sample> {};
 
 TEST_P(EachFormat, DetectsItsFormatAndSaysSo) {
