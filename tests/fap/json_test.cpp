@@ -18,11 +18,11 @@ TEST(JsonWriter, NestedContainersAndSeparators) {
 
 TEST(JsonWriter, NumbersOfEveryKind) {
     JsonWriter j;
-    j.begin_array().value(std::int64_t{-7716}).value(std::size_t{3}).value(0.1);
+    j.begin_array().value(std::int64_t{-5200}).value(std::size_t{3}).value(0.1);
     j.value(std::numeric_limits<double>::quiet_NaN())
         .value(std::numeric_limits<double>::infinity());
     j.value(false).end_array();
-    EXPECT_EQ(j.str(), "[-7716,3,0.1,null,null,false]\n");
+    EXPECT_EQ(j.str(), "[-5200,3,0.1,null,null,false]\n");
 }
 
 TEST(JsonWriter, QuotesAndEscapes) {

@@ -19,7 +19,7 @@ const std::string M348 = mask_line({3, 48});
 
 // A two-frame stream in the most compatible form, with `header` as its first line.
 std::string two_frames(const std::string& header = "2.1 test 25 2") {
-    return header + "\n" + M348 + "\n0 120 -7716\n" + M348 + "\n1 140 -7000\n";
+    return header + "\n" + M348 + "\n0 120 -5200\n" + M348 + "\n1 140 -7000\n";
 }
 
 TEST(Reader, MostCompatibleFormHasNoDiagnostics) {
@@ -37,7 +37,7 @@ TEST(Reader, MostCompatibleFormHasNoDiagnostics) {
     EXPECT_TRUE(r.frames[0].mask.test(3));
     EXPECT_TRUE(r.frames[0].mask.test(48));
     EXPECT_EQ(r.frames[0].value(3), 120);
-    EXPECT_EQ(r.frames[0].value(48), -7716);
+    EXPECT_EQ(r.frames[0].value(48), -5200);
     EXPECT_EQ(r.frames[1].value(48), -7000);
 }
 
@@ -71,12 +71,12 @@ TEST(Reader, CrlfIsANote) {
 }
 
 TEST(Reader, TabsAreAWarningForVreng) {
-    const auto r = read_text("2.1 t 25 1\n" + M348 + "\n0\t57\t-7716\n");
+    const auto r = read_text("2.1 t 25 1\n" + M348 + "\n0\t57\t-5200\n");
     ASSERT_EQ(codes(r.diagnostics), Codes{"tab-separator"});
     EXPECT_EQ(r.diagnostics[0].severity, Severity::warning);
     EXPECT_NE(r.diagnostics[0].message.find("VREng"), std::string::npos);
     EXPECT_EQ(r.frames.at(0).value(3), 57);
-    EXPECT_EQ(r.frames.at(0).value(48), -7716);
+    EXPECT_EQ(r.frames.at(0).value(48), -5200);
 }
 
 TEST(Reader, NameWithSpaces) {
@@ -113,7 +113,7 @@ TEST(Reader, Versions) {
     EXPECT_EQ(version_codes("1"), Codes{"version-other"});
     const auto r = read_text(two_frames("2.0 test 25 2"));
     EXPECT_EQ(r.header.version, "2.0");         // kept as written
-    EXPECT_EQ(r.frames.at(0).value(48), -7716); // values are not divided by 20
+    EXPECT_EQ(r.frames.at(0).value(48), -5200); // values are not divided by 20
 }
 
 TEST(Reader, FramesNumberedFromOne) {
@@ -155,23 +155,23 @@ TEST(Reader, IntegersWithAPlusSignAreIntegers) {
 
 TEST(Reader, VisemeAndExpressionFields) {
     const auto r = read_text("2.1 h 25 1\n" + mask_line({1, 2, 3, 48}) +
-                             "\n0 4 10 63 1 1 40 2 20 1 0 120 -7716\n");
+                             "\n0 4 10 63 1 1 40 2 20 1 0 120 -5200\n");
     ASSERT_EQ(codes(r.diagnostics), Codes{"high-level-fap"});
     const Frame& f = r.frames.at(0);
     EXPECT_EQ(f.viseme, (Viseme{4, 10, 63, 1}));
     EXPECT_EQ(f.expression, (Expression{1, 40, 2, 20, 1, 0}));
     EXPECT_EQ(f.value(3), 120);
-    EXPECT_EQ(f.value(48), -7716);
+    EXPECT_EQ(f.value(48), -5200);
 }
 
 TEST(Reader, VisemeAndExpressionAsOneTokenEach) {
-    const auto r = read_text("2.1 h 25 1\n" + mask_line({1, 2, 3, 48}) + "\n0 4 1 120 -7716\n");
+    const auto r = read_text("2.1 h 25 1\n" + mask_line({1, 2, 3, 48}) + "\n0 4 1 120 -5200\n");
     ASSERT_EQ(codes(r.diagnostics), Codes{"high-level-one-token"});
     const Frame& f = r.frames.at(0);
     EXPECT_EQ(f.viseme, (Viseme{4, 0, 0, 0}));
     EXPECT_EQ(f.expression, (Expression{1, 0, 0, 0, 0, 0}));
     EXPECT_EQ(f.value(3), 120);
-    EXPECT_EQ(f.value(48), -7716);
+    EXPECT_EQ(f.value(48), -5200);
 }
 
 TEST(Reader, BlankLinesAnywhere) {

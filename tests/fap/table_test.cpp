@@ -198,7 +198,7 @@ TEST(FapUnits, TableAndDegrees) {
         EXPECT_EQ(&unit_info(u.unit), &u);
     // 1e-5 rad per AU: one degree (pi/180 rad) is 1745.33 AU.
     EXPECT_NEAR(au_to_degrees(1745.3292519943295), 1.0, 1e-12);
-    EXPECT_NEAR(au_to_degrees(-7716), -4.42093, 1e-4);
+    EXPECT_NEAR(au_to_degrees(-5200), -2.97938, 1e-4);
     EXPECT_DOUBLE_EQ(au_to_degrees(0), 0.0);
 }
 

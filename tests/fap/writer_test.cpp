@@ -34,14 +34,14 @@ Frame high_level_frame(std::int64_t index) {
     f.viseme = {4, 10, 63, 1};
     f.mask.set(kExpressionFap);
     f.expression = {1, 40, 2, 20, 1, 0};
-    f.animate(kHeadPitchFap, -7716);
+    f.animate(kHeadPitchFap, -5200);
     return f;
 }
 
 TEST(Writer, MostCompatibleFormExactBytes) {
     const std::string text =
-        write_text(header(2, "clean"), {head_frame(0, 120, -7716), head_frame(1, 140, -7000)});
-    const std::string expected = "2.1 clean 25 2\n" + mask_line({3, 48}) + "\n0 120 -7716\n" +
+        write_text(header(2, "clean"), {head_frame(0, 120, -5200), head_frame(1, 140, -7000)});
+    const std::string expected = "2.1 clean 25 2\n" + mask_line({3, 48}) + "\n0 120 -5200\n" +
                                  mask_line({3, 48}) + "\n1 140 -7000\n";
     EXPECT_EQ(text, expected);
     // 68 single-spaced tokens: 135 bytes.
@@ -105,7 +105,7 @@ TEST(Writer, HighLevelFapsInTheStandardLayoutForXfaceGretaAndVisage) {
         WriteReport report;
         const std::string text = write_text(header(1), {high_level_frame(0)}, {p}, &report);
         EXPECT_EQ(text, "2.1 test 25 1\n" + mask_line({1, 2, 48}) +
-                            "\n0 4 10 63 1 1 40 2 20 1 0 -7716\n");
+                            "\n0 4 10 63 1 1 40 2 20 1 0 -5200\n");
         EXPECT_EQ(report.high_level_dropped, 0);
         EXPECT_EQ(report.high_level_narrowed, 0);
     }
@@ -115,7 +115,7 @@ TEST(Writer, OneTokenHighLevelFapsForVrengAndGretaJava) {
     for (Player p : {Player::vreng, Player::greta_java}) {
         WriteReport report;
         const std::string text = write_text(header(1), {high_level_frame(0)}, {p}, &report);
-        EXPECT_EQ(text, "2.1 test 25 1\n" + mask_line({1, 2, 48}) + "\n0 4 1 -7716\n");
+        EXPECT_EQ(text, "2.1 test 25 1\n" + mask_line({1, 2, 48}) + "\n0 4 1 -5200\n");
         EXPECT_EQ(report.high_level_narrowed, 1);
         const auto r = read_text(text);
         EXPECT_EQ(test::codes(r.diagnostics), std::vector<std::string>{"high-level-one-token"});
@@ -128,7 +128,7 @@ TEST(Writer, HighLevelFapsMaskedOffByDefault) {
     WriteReport report;
     std::vector<Frame> frames{high_level_frame(0), head_frame(1, 5, 6)};
     const std::string text = write_text(header(2), frames, {}, &report);
-    EXPECT_EQ(text, "2.1 test 25 2\n" + mask_line({48}) + "\n0 -7716\n" + mask_line({3, 48}) +
+    EXPECT_EQ(text, "2.1 test 25 2\n" + mask_line({48}) + "\n0 -5200\n" + mask_line({3, 48}) +
                         "\n1 5 6\n");
     EXPECT_EQ(report.high_level_dropped, 1);
     EXPECT_TRUE(read_text(text).diagnostics.empty());
@@ -144,7 +144,7 @@ TEST(Writer, SanitisesTheNameAndVersion) {
 
     EXPECT_EQ(compatible_name("a\tb c\rd"), "a_b_c_d");
     EXPECT_EQ(compatible_name(""), "fapgen");
-    EXPECT_EQ(compatible_name("C:\\Users\\x\\TempFile"), "C:\\Users\\x\\TempFile");
+    EXPECT_EQ(compatible_name("D:\\takes\\nod"), "D:\\takes\\nod");
 
     write_text(header(0, "plain"), {}, {}, &report);
     EXPECT_FALSE(report.name_changed);
