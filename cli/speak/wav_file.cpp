@@ -1,14 +1,10 @@
 #include "wav_file.hpp"
 
-#include <cerrno>
-#include <cstdio>
-#include <cstring>
-#include <fcntl.h>
+#include "fapgen/fap/output.hpp"
+
 #include <fmt/format.h>
 #include <stdexcept>
 #include <string>
-#include <sys/stat.h>
-#include <unistd.h>
 #include <vector>
 
 namespace fapgen::speak {
@@ -50,10 +46,6 @@ std::vector<unsigned char> wav_bytes(int sample_rate, std::span<const std::int16
     return out;
 }
 
-[[noreturn]] void fail(const std::string& path, const std::string& what) {
-    throw std::runtime_error(fmt::format("{}: cannot {}: {}", path, what, std::strerror(errno)));
-}
-
 } // namespace
 
 void write_wav_atomically(const std::string& path, int sample_rate,
@@ -61,31 +53,10 @@ void write_wav_atomically(const std::string& path, int sample_rate,
     if (pcm.size() * 2 > 0xFFFFFFFFu - 36)
         throw std::runtime_error(fmt::format("{}: the speech is too long for a WAV file", path));
     std::vector<unsigned char> bytes = wav_bytes(sample_rate, pcm);
-    std::string temporary = path + ".XXXXXX";
-    int fd = mkstemp(temporary.data());
-    if (fd < 0) fail(temporary, "create a temporary file");
-    std::size_t written = 0;
-    while (written < bytes.size()) {
-        ssize_t n = ::write(fd, bytes.data() + written, bytes.size() - written);
-        if (n < 0 && errno == EINTR) continue;
-        if (n <= 0) {
-            ::close(fd);
-            std::remove(temporary.c_str());
-            fail(temporary, "write");
-        }
-        written += static_cast<std::size_t>(n);
-    }
-    // mkstemp creates the file 0600; a WAV is shared like any output file.
-    mode_t mask = ::umask(0);
-    ::umask(mask);
-    if (::fchmod(fd, 0666 & ~mask) != 0 || ::fsync(fd) != 0 || ::close(fd) != 0) {
-        std::remove(temporary.c_str());
-        fail(temporary, "finish writing");
-    }
-    if (std::rename(temporary.c_str(), path.c_str()) != 0) {
-        std::remove(temporary.c_str());
-        fail(path, "rename the temporary file into place");
-    }
+    fap::OutputFile out(path); // complete or absent, as every fapgen output
+    out.stream().write(reinterpret_cast<const char*>(bytes.data()),
+                       static_cast<std::streamsize>(bytes.size()));
+    out.commit();
 }
 
 } // namespace fapgen::speak
