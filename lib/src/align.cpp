@@ -119,16 +119,4 @@ Ticks SyllableClock::end_of_speech() const {
     return end;
 }
 
-Ticks FrameClock::time_of(std::int64_t frame) const {
-    return (frame * kTicksPerSecond + fps / 2) / fps;
-}
-
-std::int64_t FrameClock::first_at_or_after(Ticks t) const {
-    return (t * fps + kTicksPerSecond - 1) / kTicksPerSecond;
-}
-
-std::int64_t FrameClock::frames_to_show(Ticks end) const {
-    return end * fps / kTicksPerSecond + 1;
-}
-
 } // namespace fapgen::synth

@@ -133,7 +133,7 @@ public:
     Tokenizer tokens_;
 };
 
-struct Interval {
+struct TierItem {
     Ticks start = 0, end = 0;
     std::string text;
     std::size_t line = 0, column = 0;
@@ -142,7 +142,7 @@ struct Interval {
 struct Tier {
     std::string name;
     bool intervals = true;
-    std::vector<Interval> items;
+    std::vector<TierItem> items;
 };
 
 std::string lower(std::string_view s) {
@@ -204,7 +204,7 @@ std::vector<Tier> parse_tiers(const SourceText& source) {
             std::string what =
                 fmt::format("{} {} of {} in tier \"{}\"", tier.intervals ? "interval" : "point",
                             i + 1, n, tier.name);
-            Interval item;
+            TierItem item;
             item.start = p.time(fmt::format("the xmin of {}", what));
             item.end = tier.intervals ? p.time(fmt::format("the xmax of {}", what)) : item.start;
             Token label = p.expect(TokenKind::string, fmt::format("the text of {}", what));
@@ -264,7 +264,7 @@ Timing read_textgrid(std::istream& in, const std::string& file_name, const Timin
     Timing timing;
     timing.format = "textgrid";
     timing.level = phone_like(tier.name) ? SegmentLevel::phone : SegmentLevel::syllable;
-    for (const Interval& i : tier.items) {
+    for (const TierItem& i : tier.items) {
         // Praat's intervals tile their tier; a gap or an overlap means the file was edited by
         // hand or cut.
         if (!timing.segments.empty() && i.start != timing.segments.back().end &&

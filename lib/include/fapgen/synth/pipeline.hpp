@@ -23,14 +23,6 @@
 
 namespace fapgen::synth {
 
-struct Interval {
-    Ticks start = 0;
-    Ticks end = 0;
-    Ticks duration() const { return end - start; }
-    Ticks midpoint() const { return start + (end - start) / 2; }
-    bool operator==(const Interval&) const = default;
-};
-
 // A PW with a time for each syllable.
 struct TimedWord {
     ProsodicWord word;
@@ -62,17 +54,6 @@ private:
     std::size_t next_segment_ = 0;
     Ticks nominal_duration_ = 0;
     Ticks nominal_time_ = 0;
-};
-
-// Frame k of a stream at `fps` frames per second, on the tick time base.
-struct FrameClock {
-    int fps = 25;
-    // Time of frame k, rounded to the nearest tick.
-    Ticks time_of(std::int64_t frame) const;
-    // First frame at or after t.
-    std::int64_t first_at_or_after(Ticks t) const;
-    // Number of frames needed to show [0, end]: frames 0..floor(end*fps).
-    std::int64_t frames_to_show(Ticks end) const;
 };
 
 // Chooses the peak syllable by the paper's rules: stressed, else falling tone, else first.

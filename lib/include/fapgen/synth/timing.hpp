@@ -3,6 +3,7 @@
 #pragma once
 
 #include "fapgen/fap/diagnostic.hpp"
+#include "fapgen/synth/time.hpp"
 
 #include <cstdint>
 #include <istream>
@@ -13,12 +14,6 @@
 #include <vector>
 
 namespace fapgen::synth {
-
-// Integer time base: 100 ns ticks (HTK's unit), so that seconds, milliseconds and HTK times
-// convert exactly and hours of speech fit easily in 64 bits.
-using Ticks = std::int64_t;
-inline constexpr Ticks kTicksPerSecond = 10'000'000;
-inline constexpr Ticks kTicksPerMillisecond = 10'000;
 
 // One phone of a syllable, as the timing file gave it.
 struct TimedPhone {
