@@ -11,6 +11,7 @@
 #include "fapgen/synth/annotation.hpp"
 #include "fapgen/synth/model.hpp"
 #include "fapgen/synth/timing.hpp"
+#include "fapgen/synth/utterance.hpp"
 
 #include <array>
 #include <cstdint>
@@ -22,13 +23,6 @@
 #include <vector>
 
 namespace fapgen::synth {
-
-// A PW with a time for each syllable.
-struct TimedWord {
-    ProsodicWord word;
-    std::vector<Interval> syllables; // parallel to word.syllables
-    Interval span() const { return {syllables.front().start, syllables.back().end}; }
-};
 
 // Pairs annotation syllables with timing: the non-silent segments of a timing file in order,
 // or back-to-back syllables of a nominal duration.
