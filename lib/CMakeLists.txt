@@ -1,7 +1,6 @@
 # The synthesis library: annotations, timing readers, the head model and its analysis.
-# Sources are globbed so that each timing format or stage added beside the others is built.
-file(GLOB synth_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp
-                                          ${CMAKE_CURRENT_SOURCE_DIR}/src/*/*.cpp)
+# Sources are globbed so that each timing format, stage or layer added beside the others is built.
+file(GLOB_RECURSE synth_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(synth ${synth_sources})
 add_library(fapgen::synth ALIAS synth)
 set_target_properties(synth PROPERTIES OUTPUT_NAME fapgen_synth EXPORT_NAME synth

@@ -106,4 +106,17 @@ constexpr std::optional<PhoneClass> find_phone_class(std::string_view key) {
     return std::nullopt;
 }
 
+// A mouth shape to reach over an interval: what the lip layer's coarticulation blends. The
+// phones of an utterance become a timeline of these, tiling it from 0 to its end, with pause
+// shapes in the gaps.
+struct MouthShape {
+    Viseme viseme = Viseme::sil;
+    double amplitude = 1.0; // share of the viseme's targets to reach (0.7 for a reduced [a])
+    PhoneClass phone_class = PhoneClass::pause;
+    // The phone it comes from (index into Utterance::phones), or kNoPhone for a pause.
+    std::size_t phone = kNoPhone;
+    static constexpr std::size_t kNoPhone = static_cast<std::size_t>(-1);
+    bool operator==(const MouthShape&) const = default;
+};
+
 } // namespace fapgen::synth::lips
