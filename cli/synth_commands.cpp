@@ -37,9 +37,10 @@ std::string choices(const Table& table) {
     return out;
 }
 
-std::string head_mode_help() {
-    std::string out = "head movement: " + choices(head_mode_table());
-    for (const HeadModeInfo& m : head_mode_table())
+// `--KEY MODE` of a layer: its modes, each with its description.
+std::string layer_help(const LayerInfo& layer) {
+    std::string out = fmt::format("{}: {}", layer.description, choices(layer.modes));
+    for (const LayerMode& m : layer.modes)
         out += fmt::format("\n  {:<9} {}", m.key, m.description);
     return out;
 }
@@ -179,68 +180,27 @@ std::optional<Language> parse_language(std::string_view command, const std::stri
     return std::nullopt;
 }
 
-// The longest speech a stream may carry: a billion frames (the .fap limit) at 1000 fps. It
-// also keeps tick arithmetic (ticks x fps) far from overflow. Timing readers refuse times past
-// a day already; this bounds nominal timing too.
-constexpr Ticks kMaxSpeech = 1'000'000 * kTicksPerSecond;
-
-struct Utterance {
-    std::vector<TimedWord> words;
-    Ticks end = 0;
-};
-
-// Reads and times the whole annotation: every input error is raised here, before any output.
+// Reads and times the whole utterance: every input error is raised here, before any output.
 Utterance read_utterance(const UtteranceOptions& o, Language language,
                          const ModelSettings& settings) {
-    // The timing is read first, since the syllable-list format carries its own annotation (no
-    // --pw); its format is detected with a note; phone-level timing is grouped into the
-    // annotation's syllables.
-    std::optional<Timing> timing;
-    std::string timing_name;
+    std::optional<InputFile> timing_input, pw_input;
+    UtteranceInput input;
+    input.language = language;
+    input.reading_notes = o.verbose;
+    input.timing_options.tier = o.tier;
+    if (o.timing_format != "auto") input.timing_format = o.timing_format;
     if (!o.timing_path.empty()) {
-        InputFile timing_input(o.timing_path);
-        timing_name = timing_input.display_name();
-        std::optional<std::string_view> forced;
-        if (o.timing_format != "auto") forced = o.timing_format;
-        TimingOptions timing_options;
-        timing_options.tier = o.tier;
-        timing = read_timing(timing_input.stream(), timing_name, forced, timing_options,
-                             [](const Diagnostic& d) { fmt::print(stderr, "{}\n", d); });
+        timing_input.emplace(o.timing_path);
+        input.timing = &timing_input->stream();
+        input.timing_name = timing_input->display_name();
     }
-    std::vector<ProsodicWord> words;
-    if (o.pw_path.empty()) {
-        words = annotation_from_timing(*timing, language);
-    } else {
-        InputFile pw_input(o.pw_path);
-        words = read_annotation(pw_input.stream(), pw_input.display_name(), language, settings);
-        // Written syllables that their characters cannot be read as are likely typos.
-        for (const ProsodicWord& w : words) {
-            for (const Diagnostic& d : check_written_syllables(w, language))
-                fmt::print(stderr, "{}\n", d);
-            if (o.verbose)
-                for (const Diagnostic& d : reading_choice_notes(w, language))
-                    fmt::print(stderr, "{}\n", d);
-        }
+    if (!o.pw_path.empty()) {
+        pw_input.emplace(o.pw_path);
+        input.annotation = &pw_input->stream();
+        input.annotation_name = pw_input->display_name();
     }
-    std::optional<SyllableClock> clock;
-    if (!timing) {
-        clock = SyllableClock::nominal(settings.nominal_syllable);
-    } else {
-        clock = SyllableClock::from_timing(
-            syllable_timing(std::move(*timing), expected_syllables(words), language), timing_name);
-    }
-    Utterance u;
-    SourceLocation last = words.back().where;
-    for (ProsodicWord& w : words)
-        u.words.push_back(clock->place(std::move(w)));
-    clock->finish(last);
-    u.end = clock->end_of_speech();
-    if (u.end > kMaxSpeech)
-        throw error_at(last, "", 1, "speech-too-long",
-                       fmt::format("expected speech of at most {} s (11.6 days), found {:.1f} s",
-                                   kMaxSpeech / kTicksPerSecond,
-                                   static_cast<double>(u.end) / kTicksPerSecond));
-    return u;
+    return load_utterance(input, settings,
+                          [](const Diagnostic& d) { fmt::print(stderr, "{}\n", d); });
 }
 
 // Usage checks shared by synth and analyze; returns an exit status on trouble.
@@ -273,7 +233,10 @@ int run_synth_command(const std::vector<std::string>& args) {
                    "to standard output unless -o names a file, which is complete or not written "
                    "at all. Input errors are reported as FILE:LINE:COL and exit with status 1."};
     UtteranceOptions uo;
-    std::string out_path = "-", head_text = "prosodic", stream_name;
+    std::string out_path = "-", stream_name;
+    std::vector<std::string> layer_modes;
+    for (const LayerInfo* layer : layer_table())
+        layer_modes.emplace_back(layer->default_mode);
     int fps = 25;
     std::string seed_text; // parsed here: Boost would take "-1" as 2^64 - 1
     uo.add(cl);
@@ -282,20 +245,30 @@ int run_synth_command(const std::vector<std::string>& args) {
         "fps", po::value(&fps)->default_value(25), "frames per second (1 to 1000)")(
         "seed", po::value(&seed_text),
         "random seed, 0 to 18446744073709551615 (default: rng.seed of the model, 1)")(
-        "head", po::value(&head_text)->default_value("prosodic"), head_mode_help().c_str())(
         "name", po::value(&stream_name),
         "stream name in the header (default: the output file's name, or fapgen.fap on standard "
         "output); with it, the bytes do not depend on where the stream is written");
+    for (std::size_t i = 0; i < layer_table().size(); ++i) {
+        const LayerInfo& layer = *layer_table()[i];
+        cl.options.add_options()(
+            std::string(layer.key).c_str(),
+            po::value(&layer_modes[i])->default_value(std::string(layer.default_mode)),
+            layer_help(layer).c_str());
+    }
     po::variables_map vm;
     if (auto exit = parse_command_line(cl, args, vm)) return *exit;
     if (auto exit = check_utterance_options(cl.command, uo)) return *exit;
     auto language = parse_language(cl.command, uo.lang);
     if (!language) return kExitTrouble;
-    auto mode = find_head_mode(head_text);
-    if (!mode) {
-        print_usage_error(cl.command, fmt::format("--head: expected {}, found '{}'",
-                                                  choices(head_mode_table()), head_text));
-        return kExitTrouble;
+    std::vector<LayerChoice> layers;
+    for (std::size_t i = 0; i < layer_table().size(); ++i) {
+        const LayerInfo& layer = *layer_table()[i];
+        if (!has_mode(layer, layer_modes[i])) {
+            print_usage_error(cl.command, fmt::format("--{}: expected {}, found '{}'", layer.key,
+                                                      choices(layer.modes), layer_modes[i]));
+            return kExitTrouble;
+        }
+        layers.push_back({&layer, layer_modes[i]});
     }
     std::optional<std::uint64_t> seed;
     if (!seed_text.empty()) {
@@ -317,25 +290,25 @@ int run_synth_command(const std::vector<std::string>& args) {
     try {
         ModelSettings settings = load_settings(uo.model_path);
         Utterance utterance = read_utterance(uo, *language, settings);
-        SynthesisOptions options{*mode, *language, fps, seed.value_or(settings.seed)};
-        const std::int64_t frame_count = FrameClock{fps}.frames_to_show(utterance.end);
+        SynthesisOptions options;
+        options.fps = fps;
+        options.seed = seed.value_or(settings.seed);
+        options.layers = layers;
+        Face face(utterance, settings, options, [&](const Diagnostic& d) {
+            Diagnostic shown = d;
+            if (shown.where.file.empty()) shown.where.file = uo.pw_path;
+            fmt::print(stderr, "{}\n", shown);
+        });
 
         fap::Header header;
         header.name = !stream_name.empty() ? fap::compatible_name(stream_name)
                       : out_path == "-"    ? "fapgen.fap"
                                            : std::filesystem::path(out_path).filename().string();
         header.frame_rate = fps;
-        header.frame_count = frame_count;
+        header.frame_count = face.frame_count();
         fap::OutputFile output(out_path);
         fap::Writer writer(output.stream(), header);
-        synthesize_head(
-            utterance.words, frame_count, settings, options,
-            [&](const fap::Frame& f) { writer.write(f); },
-            [&](const Diagnostic& d) {
-                Diagnostic shown = d;
-                if (shown.where.file.empty()) shown.where.file = uo.pw_path;
-                fmt::print(stderr, "{}\n", shown);
-            });
+        face.render([&](const fap::Frame& f) { writer.write(f); });
         writer.finish();
         output.commit();
     } catch (const Error& e) {

@@ -6,10 +6,13 @@ add_library(fapgen::synth ALIAS synth)
 set_target_properties(synth PROPERTIES OUTPUT_NAME fapgen_synth EXPORT_NAME synth
                                        POSITION_INDEPENDENT_CODE ON)
 target_include_directories(synth PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-                                        $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+                                        $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+                                 PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_compile_features(synth PUBLIC cxx_std_20)
 target_link_libraries(synth PUBLIC fapgen::fap)
 fapgen_target_defaults(synth)
+include(layers.cmake) # the table of layers, one per folder of src/layers/
+fapgen_register_layers(synth)
 include(readings/readings.cmake) # Unihan readings table, generated at build time
 fapgen_add_readings(synth)
 

@@ -126,7 +126,7 @@ TEST(Synthesis, ExampleLikeUtteranceKeepsPeaksRangesAndSlope) {
                                            "鱗次櫛比 1 1 leon4 ci3 zit3 bei2\n"));
     ModelSettings settings;
     for (int fps : {25, 30, 60}) {
-        SynthesisOptions o;
+        testing::HeadOptions o;
         o.fps = fps;
         auto s = testing::synthesize(words, settings, o);
         expect_model_properties(words, settings, s, fps);
@@ -151,7 +151,7 @@ TEST(Synthesis, SameSeedSameFramesOtherSeedDiffers) {
     testing::UtteranceGenerator gen;
     auto words = gen.make(30, {{0, 0.5}, {1, 1}});
     ModelSettings settings;
-    SynthesisOptions o;
+    testing::HeadOptions o;
     auto a = testing::synthesize(words, settings, o);
     auto b = testing::synthesize(words, settings, o);
     EXPECT_EQ(a.frames, b.frames);
@@ -163,7 +163,7 @@ TEST(Synthesis, SameSeedSameFramesOtherSeedDiffers) {
 TEST(Synthesis, HeadNoneAnimatesNothing) {
     testing::UtteranceGenerator gen;
     auto words = gen.make(10, {{1, 1}});
-    SynthesisOptions o;
+    testing::HeadOptions o;
     o.mode = HeadMode::none;
     auto s = testing::synthesize(words, ModelSettings{}, o);
     EXPECT_EQ(static_cast<std::int64_t>(s.frames.size()), s.frame_count);
@@ -177,7 +177,7 @@ TEST(Synthesis, NodsFollowEquationOneWithinAPw) {
     auto clock = SyllableClock::nominal(2'000'000);
     auto words = place_all(clock, parse_pw("一二三 0 0 jat1 ji4 saam1\n"));
     ModelSettings settings;
-    SynthesisOptions o;
+    testing::HeadOptions o;
     o.fps = 50; // the peak, at 0.3 s, falls on frame 15
     auto s = testing::synthesize(words, settings, o);
     const Nod& n = s.nods.at(0);

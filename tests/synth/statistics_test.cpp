@@ -108,7 +108,7 @@ TEST(Statistics, RandomHeadPeaksAreNotTiedToTheRules) {
     ModelSettings settings;
     testing::UtteranceGenerator gen;
     auto words = gen.make(4000, kPoints);
-    SynthesisOptions o;
+    testing::HeadOptions o;
     o.mode = HeadMode::random;
     auto s = testing::synthesize(words, settings, o);
     StreamAnalysis a = analyze_head(words, s.head_pitch, FrameClock{25}, settings, Language::yue);

@@ -1,6 +1,7 @@
 // Builders for the synth tests: PWs and timed utterances without files.
 #pragma once
 
+#include "fapgen/synth/head/head.hpp"
 #include "fapgen/synth/pipeline.hpp"
 
 #include <sstream>
@@ -64,15 +65,38 @@ struct Synthesized {
     std::size_t warnings = 0;
 };
 
+// The head layer's settings in a test.
+struct HeadOptions {
+    HeadMode mode = HeadMode::prosodic;
+    Language language = Language::yue;
+    int fps = 25;
+    std::uint64_t seed = 1;
+};
+
+// The utterance of timed words that ends 0.4 s after its last syllable.
+inline Utterance utterance_of(const std::vector<TimedWord>& words,
+                              Language language = Language::yue) {
+    Utterance u;
+    u.language = language;
+    u.words = words;
+    u.end = words.back().span().end + 4 * kTicksPerSecond / 10;
+    return u;
+}
+
+// The stream of the head layer alone over the words.
 inline Synthesized synthesize(const std::vector<TimedWord>& words, const ModelSettings& settings,
-                              SynthesisOptions options = {}) {
+                              HeadOptions options = {}) {
     Synthesized out;
-    Ticks end = words.back().span().end + 4 * kTicksPerSecond / 10;
-    out.frame_count = FrameClock{options.fps}.frames_to_show(end);
-    out.nods = synthesize_head(
-        words, out.frame_count, settings, options,
-        [&](const fap::Frame& f) { out.frames.push_back(f); },
-        [&](const Diagnostic&) { ++out.warnings; });
+    Utterance u = utterance_of(words, options.language);
+    SynthesisOptions so;
+    so.fps = options.fps;
+    so.seed = options.seed;
+    so.layers = {{find_layer("head"), std::string(head_mode_info(options.mode).key)}};
+    Face face(u, settings, so, [&](const Diagnostic&) { ++out.warnings; });
+    out.frame_count = face.frame_count();
+    face.render([&](const fap::Frame& f) { out.frames.push_back(f); });
+    if (const auto* head = dynamic_cast<const HeadTrack*>(face.track("head")))
+        out.nods = head->nods();
     for (const fap::Frame& f : out.frames)
         out.head_pitch.push_back(f.mask.test(fap::kHeadPitchFap)
                                      ? std::optional(f.value(fap::kHeadPitchFap))

@@ -425,53 +425,50 @@ std::string mutate(const std::string& s, std::mt19937_64& rng) {
 
 // ------------------------------------------------------------------------------- pipeline
 
-// What `fapgen synth` does with an annotation and a timing (cli/synth_commands.cpp,
-// read_utterance and run_synth_command), in-process. Returns true when frames were made.
+// What `fapgen synth` does with an annotation and a timing, in-process: load_utterance, then
+// every layer in its default mode (the head in `mode`). Returns true when frames were made.
 bool synthesize(const std::string& pw, const std::string& timing_text, Language language,
                 std::optional<std::string_view> format, std::uint64_t rng_seed, int fps,
                 HeadMode mode, std::string* error = nullptr) {
     const std::string both = "pw:\n" + pw.substr(0, 200) + "\ntiming:\n" + timing_text;
     try {
         const ModelSettings settings;
-        std::istringstream timing_in(timing_text);
-        Timing timing = read_timing(timing_in, kTimingName, format);
-        std::vector<ProsodicWord> words;
-        if (pw.empty()) {
-            words = annotation_from_timing(timing, language);
-        } else {
-            std::istringstream pw_in(pw);
-            words = read_annotation(pw_in, kPwName, language, settings);
-            for (const ProsodicWord& w : words) {
-                check_written_syllables(w, language);
-                reading_choice_notes(w, language);
-            }
+        std::istringstream timing_in(timing_text), pw_in(pw);
+        UtteranceInput input;
+        input.timing = &timing_in;
+        input.timing_name = kTimingName;
+        if (format) input.timing_format = std::string(*format);
+        if (!pw.empty()) {
+            input.annotation = &pw_in;
+            input.annotation_name = kPwName;
         }
-        SyllableClock clock = SyllableClock::from_timing(
-            syllable_timing(std::move(timing), expected_syllables(words), language), kTimingName);
-        std::vector<TimedWord> timed;
-        const SourceLocation last = words.back().where;
-        for (ProsodicWord& w : words)
-            timed.push_back(clock.place(std::move(w)));
-        clock.finish(last);
-        const Ticks end = clock.end_of_speech();
-        const std::int64_t frame_count = FrameClock{fps}.frames_to_show(end);
+        input.language = language;
+        input.reading_notes = true;
+        const Utterance utterance = load_utterance(input, settings);
+        SynthesisOptions options;
+        options.fps = fps;
+        options.seed = rng_seed;
+        for (LayerChoice& c : options.layers)
+            if (c.layer->key == "head") c.mode = head_mode_info(mode).key;
+        const std::int64_t frame_count = FrameClock{fps}.frames_to_show(utterance.end);
         EXPECT_GE(frame_count, 1) << both.substr(0, 400);
         // Long silences make long streams: the test samples them only up to a bound.
         if (frame_count > 200000) return false;
+        Face face(utterance, settings, options,
+                  [](const Diagnostic& d) { EXPECT_NE(d.severity, Severity::error); });
+        EXPECT_EQ(face.frame_count(), frame_count);
         std::int64_t frames = 0, previous = -1;
-        synthesize_head(
-            timed, frame_count, settings, {mode, language, fps, rng_seed},
-            [&](const fap::Frame& f) {
-                ++frames;
-                EXPECT_GT(f.index, previous);
-                previous = f.index;
-                if (f.mask.test(48)) {
-                    const double v = f.value(48);
+        face.render([&](const fap::Frame& f) {
+            ++frames;
+            EXPECT_GT(f.index, previous);
+            previous = f.index;
+            for (int fap = 3; fap <= fap::kFapCount; ++fap)
+                if (f.mask.test(fap)) {
+                    const double v = f.value(fap);
                     EXPECT_TRUE(std::isfinite(v)) << both.substr(0, 400);
                     EXPECT_LE(std::abs(v), 2147483647.0) << both.substr(0, 400);
                 }
-            },
-            [](const Diagnostic& d) { EXPECT_NE(d.severity, Severity::error); });
+        });
         EXPECT_EQ(frames, frame_count) << both.substr(0, 400);
         return true;
     } catch (const Error& e) {

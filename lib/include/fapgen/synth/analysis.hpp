@@ -2,8 +2,8 @@
 // point of head_pitch, and Table 3- and Table 4-like summaries (`fapgen analyze`).
 #pragma once
 
+#include "fapgen/synth/head/head.hpp"
 #include "fapgen/synth/model.hpp"
-#include "fapgen/synth/pipeline.hpp"
 
 #include <array>
 #include <cstdint>

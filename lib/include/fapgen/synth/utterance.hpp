@@ -6,8 +6,13 @@
 #include "fapgen/synth/annotation.hpp"
 #include "fapgen/synth/model.hpp"
 #include "fapgen/synth/time.hpp"
+#include "fapgen/synth/timing.hpp"
 
+#include <istream>
+#include <optional>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 namespace fapgen::synth {
@@ -50,5 +55,65 @@ struct Utterance {
         return n;
     }
 };
+
+// Pairs annotation syllables with timing: the non-silent segments of a timing file in order,
+// or back-to-back syllables of a nominal duration.
+class SyllableClock {
+public:
+    // `timing_file` names the timing in messages.
+    static SyllableClock from_timing(Timing timing, std::string timing_file);
+    static SyllableClock nominal(Ticks syllable_duration);
+
+    // Times the next PW. Throws fapgen::Error on a label or count mismatch, naming both files.
+    TimedWord place(ProsodicWord word);
+    // Checks that the timing has no syllables left; `annotation_end` names where the
+    // annotation ended. Throws fapgen::Error otherwise.
+    void finish(const SourceLocation& annotation_end) const;
+    // End of the speech: the last segment of the timing (silences included), or of the last
+    // nominal syllable placed.
+    Ticks end_of_speech() const;
+    // The phones the timing gave the syllables placed so far (none for nominal timing or
+    // syllable-level timing), and whether every syllable placed had some.
+    Timeline<Phone> take_phones() { return std::exchange(phones_, {}); }
+    bool every_syllable_has_phones() const { return syllables_without_phones_ == 0; }
+
+private:
+    SyllableClock() = default;
+    std::optional<Timing> timing_;
+    std::string timing_file_;
+    std::size_t next_segment_ = 0;
+    Ticks nominal_duration_ = 0;
+    Ticks nominal_time_ = 0;
+    std::size_t syllables_placed_ = 0;
+    std::size_t syllables_without_phones_ = 0;
+    Timeline<Phone> phones_;
+};
+
+// Where an utterance is read from: an annotation and/or a timing (the syllable-list format
+// carries its own annotation), with the names that messages give them.
+struct UtteranceInput {
+    std::istream* annotation = nullptr; // a .pw; may be null when the timing carries its own
+    std::string annotation_name;
+    std::istream* timing = nullptr; // null: every syllable lasts timing.nominal_syllable
+    std::string timing_name;
+    std::optional<std::string> timing_format; // forced; otherwise detected
+    TimingOptions timing_options;
+    Language language = Language::yue;
+    bool reading_notes = false; // note which reading was chosen for characters with several
+};
+
+// The longest speech an utterance may carry: a billion frames (the .fap limit) at 1000 fps. It
+// also keeps tick arithmetic (ticks x fps) far from overflow.
+inline constexpr Ticks kMaxSpeech = 1'000'000 * kTicksPerSecond;
+
+// Reads and times the whole utterance: annotation, timing, pairing, phones. Every input error
+// is raised here, as a fapgen::Error located in the file it concerns; warnings and notes (the
+// detected timing format, written syllables their characters cannot be read as) go to `notes`.
+Utterance load_utterance(const UtteranceInput& input, const ModelSettings& settings,
+                         const DiagnosticSink& notes = {});
+
+// The phones of timed words that carry none, from their syllables' romanisation: each
+// syllable's initial and final parts (see docs/phone-sets.md). Replaces `utterance.phones`.
+void phones_from_romanisation(Utterance& utterance);
 
 } // namespace fapgen::synth

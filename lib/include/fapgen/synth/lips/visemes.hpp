@@ -54,9 +54,15 @@ inline constexpr std::array<VisemeInfo, kVisemeCount> kVisemes{{
     {Viseme::u, "u", "U"},
 }};
 
-constexpr std::span<const VisemeInfo> viseme_table() { return kVisemes; }
-constexpr const VisemeInfo& viseme_info(Viseme v) { return kVisemes[static_cast<std::size_t>(v)]; }
-constexpr int viseme_number(Viseme v) { return static_cast<int>(v); }
+constexpr std::span<const VisemeInfo> viseme_table() {
+    return kVisemes;
+}
+constexpr const VisemeInfo& viseme_info(Viseme v) {
+    return kVisemes[static_cast<std::size_t>(v)];
+}
+constexpr int viseme_number(Viseme v) {
+    return static_cast<int>(v);
+}
 constexpr std::optional<Viseme> find_viseme(std::string_view key) {
     for (const VisemeInfo& v : kVisemes)
         if (v.key == key) return v.viseme;
@@ -66,15 +72,15 @@ constexpr std::optional<Viseme> find_viseme(std::string_view key) {
 // How a phone behaves in coarticulation: its dominance over its neighbours, per articulatory
 // group, is set per class (the lip settings' dominance table).
 enum class PhoneClass : std::uint8_t {
-    pause,       // silence: the mouth relaxes towards closed
-    vowel,       // moderate dominance on every group
-    rounded,     // rounded vowels and w: strong, early-reaching protrusion
-    bilabial,    // p b m: must close, dominant on opening
-    labiodental, // f v: lower lip to the upper teeth
-    postalveolar,// tS dZ S, Mandarin retroflex and alveolo-palatal: protruded
-    sibilant,    // s z and alveolar affricates: narrow jaw
-    tongue,      // t d n l k g T D r: weak on the lips, borrow the vowel's shape
-    glottal,     // h: nearly transparent
+    pause,        // silence: the mouth relaxes towards closed
+    vowel,        // moderate dominance on every group
+    rounded,      // rounded vowels and w: strong, early-reaching protrusion
+    bilabial,     // p b m: must close, dominant on opening
+    labiodental,  // f v: lower lip to the upper teeth
+    postalveolar, // tS dZ S, Mandarin retroflex and alveolo-palatal: protruded
+    sibilant,     // s z and alveolar affricates: narrow jaw
+    tongue,       // t d n l k g T D r: weak on the lips, borrow the vowel's shape
+    glottal,      // h: nearly transparent
 };
 inline constexpr std::size_t kPhoneClassCount = 9;
 
@@ -96,7 +102,9 @@ inline constexpr std::array<PhoneClassInfo, kPhoneClassCount> kPhoneClasses{{
     {PhoneClass::glottal, "glottal", "h"},
 }};
 
-constexpr std::span<const PhoneClassInfo> phone_class_table() { return kPhoneClasses; }
+constexpr std::span<const PhoneClassInfo> phone_class_table() {
+    return kPhoneClasses;
+}
 constexpr const PhoneClassInfo& phone_class_info(PhoneClass c) {
     return kPhoneClasses[static_cast<std::size_t>(c)];
 }

@@ -1,5 +1,5 @@
-// Stage 1: annotation syllables paired with times, and the frame grid.
-#include "fapgen/synth/pipeline.hpp"
+// Annotation syllables paired with times.
+#include "fapgen/synth/utterance.hpp"
 #include "text.hpp"
 
 #include <algorithm>
@@ -55,6 +55,8 @@ TimedWord SyllableClock::place(ProsodicWord word) {
         for (std::size_t i = 0; i < word.syllables.size(); ++i) {
             timed.syllables.push_back({nominal_time_, nominal_time_ + nominal_duration_});
             nominal_time_ += nominal_duration_;
+            ++syllables_placed_;
+            ++syllables_without_phones_;
         }
         timed.word = std::move(word);
         return timed;
@@ -93,6 +95,11 @@ TimedWord SyllableClock::place(ProsodicWord word) {
                                            text::format_seconds(segment.start),
                                            text::format_seconds(segment.end)));
         timed.syllables.push_back({segment.start, segment.end});
+        if (segment.phones.empty()) ++syllables_without_phones_;
+        for (const TimedPhone& p : segment.phones)
+            if (p.end > p.start)
+                phones_.push_back({p.start, p.end}, Phone{p.label, p.where, syllables_placed_});
+        ++syllables_placed_;
     }
     timed.word = std::move(word);
     return timed;

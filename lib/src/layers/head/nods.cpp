@@ -1,5 +1,6 @@
-// Stage 2: one nod per PW, Eq. 1 with Amp drawn, Avg fixed and the peak placed by the rules.
-#include "fapgen/synth/pipeline.hpp"
+// The head layer, stage 1: one nod per PW, Eq. 1 with Amp drawn, Avg fixed and the peak placed
+// by the rules.
+#include "fapgen/synth/head/head.hpp"
 
 #include <algorithm>
 #include <fmt/format.h>
@@ -13,9 +14,8 @@ bool is_falling(const Syllable& s, std::string_view falling_tones) {
     return falling_tones.find(static_cast<char>('0' + s.tone)) != std::string_view::npos;
 }
 
-// Frames whose exact time lies in [start, end): first and last, empty when first > last.
 std::pair<std::int64_t, std::int64_t> frames_within(const FrameClock& clock, Interval interval) {
-    return {clock.first_at_or_after(interval.start), clock.first_at_or_after(interval.end) - 1};
+    return clock.frames_within(interval);
 }
 
 } // namespace

@@ -1,6 +1,5 @@
-// Stages 3 and 4: the nods joined into one track of half-cosine arcs, sampled at every frame.
-#include "fapgen/fap/table.hpp"
-#include "fapgen/synth/pipeline.hpp"
+// The head layer, stage 2: the nods joined into one track of half-cosine arcs.
+#include "fapgen/synth/head/head.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -171,84 +170,6 @@ void TrackBlender::finish() {
 
 std::vector<Nod> TrackBlender::take_placed() {
     return std::exchange(placed_, {});
-}
-
-FrameSampler::FrameSampler(FrameClock clock, double gain, FrameSink sink)
-    : clock_(clock), gain_(gain), sink_(std::move(sink)) {}
-
-void FrameSampler::push(const Knot& knot) {
-    knots_.push_back(knot);
-    emit_until(knot.time);
-}
-
-// Frames are compared with knots exactly: frame k is at k/fps s, i.e. k·10^7 ticks·(1/fps).
-void FrameSampler::emit_until(Ticks t) {
-    const std::int64_t fps = clock_.fps;
-    // Strictly before t: a frame at t itself waits, since another knot may share that time.
-    while (next_frame_ * kTicksPerSecond < t * fps) {
-        while (knots_.size() >= 2 && knots_[1].time * fps <= next_frame_ * kTicksPerSecond)
-            knots_.pop_front();
-        fap::Frame frame;
-        frame.index = next_frame_;
-        frame.animate(fap::kHeadPitchFap, std::round(value_at(next_frame_) * gain_));
-        sink_(frame);
-        ++next_frame_;
-    }
-}
-
-double FrameSampler::value_at(std::int64_t frame) const {
-    if (knots_.empty()) return 0;
-    const std::int64_t fps = clock_.fps;
-    const std::int64_t now = frame * kTicksPerSecond; // frame time, scaled by fps
-    if (now < knots_.front().time * fps) return knots_.front().value;
-    // knots_[0] is the last knot at or before the frame (see emit_until).
-    if (knots_.size() < 2) return knots_.front().value;
-    const Knot& a = knots_[0];
-    const Knot& b = knots_[1];
-    if (b.time <= a.time) return b.value;
-    // Exact integers up to one division: no drift however long the stream.
-    double s =
-        static_cast<double>(now - a.time * fps) / static_cast<double>((b.time - a.time) * fps);
-    return a.value + (b.value - a.value) * (1 - std::cos(std::numbers::pi * s)) / 2;
-}
-
-void FrameSampler::finish(std::int64_t frame_count) {
-    if (frame_count <= next_frame_) return;
-    Ticks last = clock_.time_of(frame_count - 1) + 1;
-    emit_until(last);
-}
-
-std::vector<Nod> synthesize_head(const std::vector<TimedWord>& words, std::int64_t frame_count,
-                                 const ModelSettings& settings, const SynthesisOptions& options,
-                                 const FrameSampler::FrameSink& sink,
-                                 const DiagnosticSink& warnings) {
-    FrameClock clock{options.fps};
-    if (options.mode == HeadMode::none) {
-        for (std::int64_t k = 0; k < frame_count; ++k) {
-            fap::Frame frame;
-            frame.index = k;
-            sink(frame);
-        }
-        return {};
-    }
-    // Frames past frame_count (a timing whose last PW ends after the stream) are not wanted.
-    FrameSampler sampler(clock, settings.gain_au_per_face_height, [&](const fap::Frame& f) {
-        if (f.index < frame_count) sink(f);
-    });
-    TrackBlender blender(
-        settings, clock, [&](const Knot& k) { sampler.push(k); }, warnings);
-    NodPlanner planner(settings, options.mode, options.language, clock, options.seed, warnings);
-    std::vector<Nod> placed;
-    for (const TimedWord& word : words) {
-        blender.push(planner.plan(word));
-        for (Nod& n : blender.take_placed())
-            placed.push_back(n);
-    }
-    blender.finish();
-    for (Nod& n : blender.take_placed())
-        placed.push_back(n);
-    sampler.finish(frame_count);
-    return placed;
 }
 
 } // namespace fapgen::synth

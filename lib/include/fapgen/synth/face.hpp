@@ -1,0 +1,99 @@
+// The face as the layers compose it. Each layer turns the utterance into a track of channels:
+// low-level FAPs in each FAP's own unit (head_pitch in AU, the lips in MNS and MW, ...), and
+// the high-level viseme (FAP 1) and expression (FAP 2) channels. The renderer asks every track
+// for its contribution at each frame, in increasing frame order, and composes them:
+//
+//  - Low-level FAPs add, in the FAP's unit: a smile's corner lift adds to a viseme's corner
+//    target, a brow raise to an expression's brows. A frame animates a FAP when at least one
+//    layer is active on it there.
+//  - A layer may own FAPs exclusively, when a hard rule of its own must hold on the composed
+//    value (the lips' closure rule on FAPs 3, 4, 5 and the lip FAPs derived from them): no
+//    other layer may write those FAPs. The pipeline refuses such a pair of layers.
+//  - A high-level channel has one writer per frame.
+#pragma once
+
+#include "fapgen/fap/stream.hpp"
+#include "fapgen/synth/time.hpp"
+
+#include <array>
+#include <bitset>
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string_view>
+
+namespace fapgen::synth {
+
+// One frame of the face before it becomes a fap::Frame: values indexed by FAP number.
+class FaceFrame {
+public:
+    // Adds `value` (in the FAP's unit) to low-level FAP `fap` (3..68) and marks it animated.
+    void add(int fap, double value) {
+        values_[static_cast<std::size_t>(fap)] += value;
+        active_.set(static_cast<std::size_t>(fap));
+    }
+    // Sets the viseme (FAP 1) or expression (FAP 2) channel; a second writer is a logic error.
+    void set_viseme(const fap::Viseme& v);
+    void set_expression(const fap::Expression& e);
+
+    bool animates(int fap) const { return active_.test(static_cast<std::size_t>(fap)); }
+    double value(int fap) const { return values_[static_cast<std::size_t>(fap)]; }
+    const std::optional<fap::Viseme>& viseme() const { return viseme_; }
+    const std::optional<fap::Expression>& expression() const { return expression_; }
+
+    // Clears every channel, for the next frame.
+    void clear();
+    // The frame as a stream frame: low-level values rounded to whole FAP units.
+    void to_frame(std::int64_t index, fap::Frame& out) const;
+
+private:
+    std::array<double, fap::kFapCount + 1> values_{};
+    std::bitset<fap::kFapCount + 1> active_;
+    std::optional<fap::Viseme> viseme_;
+    std::optional<fap::Expression> expression_;
+};
+
+// The FAPs a layer's track writes: `shared` ones add to other layers', `owned` ones are its
+// alone (see above). FAP 1 and 2 count as channels too.
+struct ChannelSet {
+    std::bitset<fap::kFapCount + 1> shared;
+    std::bitset<fap::kFapCount + 1> owned;
+    bool writes(int fap) const {
+        return shared.test(static_cast<std::size_t>(fap)) ||
+               owned.test(static_cast<std::size_t>(fap));
+    }
+};
+
+// A layer's output over the whole utterance: asked for frames 0, 1, 2, ... in order.
+class LayerTrack {
+public:
+    virtual ~LayerTrack() = default;
+    // The channels this track may write.
+    virtual const ChannelSet& channels() const = 0;
+    // Adds this layer's contribution at `frame` to `face`.
+    virtual void contribute(std::int64_t frame, FaceFrame& face) = 0;
+};
+
+// A curve of knots joined by half-cosine arcs (each arc eases out of one knot into the next),
+// holding its first value before the first knot and its last after the last. Sampled at frame
+// times exactly: frame k at k/fps s is compared with knot times in integers, so a stream of any
+// length does not drift. Frames must be asked for in increasing order.
+struct Knot {
+    Ticks time = 0;
+    double value = 0;
+    bool operator==(const Knot&) const = default;
+};
+
+class KnotCurve {
+public:
+    KnotCurve(FrameClock clock, std::vector<Knot> knots);
+    double at_frame(std::int64_t frame);
+    std::span<const Knot> knots() const { return knots_; }
+
+private:
+    FrameClock clock_;
+    std::vector<Knot> knots_;
+    std::size_t cursor_ = 0; // the last knot at or before the last frame asked for
+};
+
+} // namespace fapgen::synth

@@ -1,0 +1,144 @@
+// The head layer: the paper's sine model of head nods (Zhang, Wu, Meng and Cai), one nod per
+// prosodic word on head_pitch (FAP 48).
+//
+//   TimedWord --NodPlanner--> Nod --TrackBlender--> Knot... (face heights) --HeadTrack--> FAP 48
+//
+// Each stage runs one PW at a time. The track is in face heights, downward positive; the layer
+// turns it into head_pitch angle units through its gain.
+#pragma once
+
+#include "fapgen/fap/diagnostic.hpp"
+#include "fapgen/synth/face.hpp"
+#include "fapgen/synth/layer.hpp"
+#include "fapgen/synth/model.hpp"
+#include "fapgen/synth/utterance.hpp"
+
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <random>
+#include <string>
+#include <vector>
+
+namespace fapgen::synth {
+
+// Chooses the peak syllable by the paper's rules: stressed, else falling tone, else first.
+struct PeakChoice {
+    std::size_t syllable = 0;
+    PeakRule rule = PeakRule::first;
+};
+PeakChoice choose_peak_syllable(const ProsodicWord& word, std::string_view falling_tones);
+// What Table 4 would call a syllable: stressed, falling-tone, first, or other.
+PeakRule classify_syllable(const ProsodicWord& word, std::size_t syllable,
+                           std::string_view falling_tones);
+
+// One PW's nod: Eq. 1 with its parameters chosen.
+struct Nod {
+    std::size_t word_index = 0;
+    Interval span;  // the PW, first syllable start to last syllable end
+    double amp = 0; // drawn in [amp_min, amp_max]
+    double avg = 0;
+    double amp_min = 0, amp_max = 0;
+    std::size_t peak_syllable = 0;
+    PeakRule rule = PeakRule::first; // PeakRule::other in --head random
+    std::int64_t peak_frame = 0;     // the frame at which the head is lowest
+    // Frames the blender may move the peak to (inside the peak syllable).
+    std::int64_t peak_frame_min = 0, peak_frame_max = 0;
+    // The model's steepest slope within this PW: Amp·2π/duration, face heights per second.
+    double max_slope = 0;
+    double peak_value() const { return avg + amp; }
+    double trough_value() const { return avg - amp; }
+};
+
+// Uniform doubles in [0,1) from a generator whose output the standard fixes, so that a seed
+// gives the same stream with every standard library.
+class UniformSource {
+public:
+    explicit UniformSource(std::uint64_t seed) : engine_(seed) {}
+    double next() { return static_cast<double>(engine_() >> 11) * 0x1.0p-53; }
+
+private:
+    std::mt19937_64 engine_;
+};
+
+class NodPlanner {
+public:
+    NodPlanner(const ModelSettings& settings, HeadMode mode, Language language, FrameClock clock,
+               std::uint64_t seed, DiagnosticSink warnings = {});
+    Nod plan(const TimedWord& word);
+
+private:
+    const ModelSettings& settings_;
+    HeadMode mode_;
+    Language language_;
+    FrameClock clock_;
+    UniformSource uniform_;
+    DiagnosticSink warnings_;
+};
+
+// Joins the nods into one track without jumps. Within a PW the track is Eq. 1 itself: its
+// peak and its trough, half a period apart, joined by half-cosine arcs (exact sine halves).
+// Between the last extreme of one PW and the first of the next, the track passes through one
+// junction value at the boundary (held through a pause): the mean of the two sines' boundary
+// values, clamped so that no arc is steeper than the steeper PW's slope and so that the
+// junction stays below both peaks; a trough next to a junction is lifted when the slope needs
+// it, the next PW's peak moves later within its syllable when that is needed, and as a last
+// resort the steepest slope of all PWs so far (never above the stream's bound) is allowed
+// (docs/model.md, "Blending").
+class TrackBlender {
+public:
+    using KnotSink = std::function<void(const Knot&)>;
+    TrackBlender(const ModelSettings& settings, FrameClock clock, KnotSink sink,
+                 DiagnosticSink warnings = {});
+    // Takes the next nod; emits the knots that are final once it is known.
+    void push(const Nod& nod);
+    // Emits the last knots.
+    void finish();
+    // Nods as the blender finally placed them (peak frames may have moved within their
+    // syllable), in order; cleared by take_placed().
+    std::vector<Nod> take_placed();
+
+    struct Extreme {
+        Ticks time = 0;
+        double value = 0;
+        bool peak = false;
+    };
+    struct Shape {
+        Nod nod;
+        std::array<Extreme, 2> extremes; // peak and trough, in time order
+    };
+
+private:
+    Shape shape_of(const Nod& nod) const;
+    // The junction between a's last extreme and b's first; either may be absent (stream ends).
+    double junction(Shape* a, Shape* b);
+    void warn(std::string message) const;
+    const ModelSettings& settings_;
+    FrameClock clock_;
+    KnotSink sink_;
+    DiagnosticSink warnings_;
+    std::optional<Shape> pending_; // the last PW, whose second extreme is not final yet
+    double steepest_so_far_ = 0;   // max Amp·2π/duration of the PWs pushed
+    std::vector<Nod> placed_;
+};
+
+// The head layer's track: the nods of every PW of the utterance, blended, on head_pitch.
+class HeadTrack final : public LayerTrack {
+public:
+    HeadTrack(const LayerContext& context, HeadMode mode);
+    const ChannelSet& channels() const override { return channels_; }
+    void contribute(std::int64_t frame, FaceFrame& face) override;
+    // The nods as the blender finally placed them, in PW order.
+    const std::vector<Nod>& nods() const { return nods_; }
+    // The head track in face heights.
+    std::span<const Knot> knots() const { return curve_.knots(); }
+
+private:
+    ChannelSet channels_;
+    std::vector<Nod> nods_;
+    KnotCurve curve_;
+    double gain_ = 0;
+};
+
+} // namespace fapgen::synth

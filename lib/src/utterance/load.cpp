@@ -1,0 +1,70 @@
+// An utterance from an annotation and its timing: every input error is raised here, before any
+// layer runs or any output is written.
+#include "fapgen/synth/phone_grouping.hpp"
+#include "fapgen/synth/readings.hpp"
+#include "fapgen/synth/timing_input.hpp"
+#include "fapgen/synth/utterance.hpp"
+
+#include <fmt/format.h>
+
+namespace fapgen::synth {
+
+Utterance load_utterance(const UtteranceInput& input, const ModelSettings& settings,
+                         const DiagnosticSink& notes) {
+    auto note = [&](const Diagnostic& d) {
+        if (notes) notes(d);
+    };
+    // The timing is read first, since the syllable-list format carries its own annotation (no
+    // annotation file); its format is detected with a note; phone-level timing is grouped into
+    // the annotation's syllables.
+    std::optional<Timing> timing;
+    if (input.timing) {
+        std::optional<std::string_view> forced;
+        if (input.timing_format) forced = *input.timing_format;
+        timing = read_timing(*input.timing, input.timing_name, forced, input.timing_options, note);
+    }
+    std::vector<ProsodicWord> words;
+    if (!input.annotation) {
+        words = annotation_from_timing(*timing, input.language);
+    } else {
+        words = read_annotation(*input.annotation, input.annotation_name, input.language, settings);
+        // Written syllables that their characters cannot be read as are likely typos.
+        for (const ProsodicWord& w : words) {
+            for (const Diagnostic& d : check_written_syllables(w, input.language))
+                note(d);
+            if (input.reading_notes)
+                for (const Diagnostic& d : reading_choice_notes(w, input.language))
+                    note(d);
+        }
+    }
+    Utterance u;
+    u.language = input.language;
+    std::optional<SyllableClock> clock;
+    if (!timing) {
+        clock = SyllableClock::nominal(settings.nominal_syllable);
+    } else {
+        u.phone_origin.format = timing->format;
+        clock = SyllableClock::from_timing(
+            syllable_timing(std::move(*timing), expected_syllables(words), input.language),
+            input.timing_name);
+    }
+    SourceLocation last = words.back().where;
+    for (ProsodicWord& w : words)
+        u.words.push_back(clock->place(std::move(w)));
+    clock->finish(last);
+    u.end = clock->end_of_speech();
+    if (u.end > kMaxSpeech)
+        throw error_at(last, "", 1, "speech-too-long",
+                       fmt::format("expected speech of at most {} s (11.6 days), found {:.1f} s",
+                                   kMaxSpeech / kTicksPerSecond,
+                                   static_cast<double>(u.end) / kTicksPerSecond));
+    if (timing && clock->every_syllable_has_phones()) {
+        u.phones = clock->take_phones();
+    } else {
+        u.phone_origin.format = "romanisation";
+        phones_from_romanisation(u);
+    }
+    return u;
+}
+
+} // namespace fapgen::synth
