@@ -1,5 +1,6 @@
 #include "fapgen/fap/writer.hpp"
 
+#include <charconv>
 #include <cmath>
 #include <fmt/format.h>
 #include <stdexcept>
@@ -31,8 +32,11 @@ struct Writer::Impl {
     WriteOptions options;
     WriteReport report;
     std::int64_t next_index = 0;
-    std::string buffer; // one frame's two lines, reused
+    std::string buffer; // frames waiting to be written, flushed in blocks
+    Mask last_mask;     // the mask line of the last frame, kept: masks rarely change
+    std::string mask_line;
     bool finished = false;
+    static constexpr std::size_t kBlock = 1 << 16;
 
     Impl(std::ostream& o, Header h, WriteOptions opts)
         : out(o), header(std::move(h)), options(opts) {
@@ -49,6 +53,30 @@ struct Writer::Impl {
         header.version = "2.1";
         out << fmt::format("{} {} {} {}\n", header.version, header.name,
                            format_frame_rate(header.frame_rate), header.frame_count);
+        set_mask_line(Mask{});
+        buffer.reserve(kBlock + 4096);
+    }
+
+    void set_mask_line(const Mask& mask) {
+        last_mask = mask;
+        mask_line.clear();
+        for (int fap = 1; fap <= kFapCount; ++fap) {
+            if (fap > 1) mask_line += ' ';
+            mask_line += mask.test(fap) ? '1' : '0';
+        }
+        mask_line += '\n';
+    }
+
+    void put_int(std::int64_t v) {
+        char text[24];
+        text[0] = ' ';
+        auto [end, ec] = std::to_chars(text + 1, text + sizeof text, v);
+        buffer.append(text, static_cast<std::size_t>(end - text));
+    }
+
+    void flush_buffer() {
+        out.write(buffer.data(), static_cast<std::streamsize>(buffer.size()));
+        buffer.clear();
     }
 
     bool one_token_high_level() const {
@@ -61,7 +89,7 @@ struct Writer::Impl {
             throw std::invalid_argument(fmt::format(
                 "fap::Writer: value {} beyond the +/-{} that players read", v, kMaxValue));
         if (rounded != v) ++report.values_rounded;
-        fmt::format_to(std::back_inserter(buffer), " {}", static_cast<std::int64_t>(rounded));
+        put_int(static_cast<std::int64_t>(rounded));
     }
 
     void emit(const Frame& source) {
@@ -74,33 +102,33 @@ struct Writer::Impl {
         } else if (high_level && one_token_high_level()) {
             ++report.high_level_narrowed;
         }
-        buffer.clear();
-        for (int fap = 1; fap <= kFapCount; ++fap) {
-            if (fap > 1) buffer += ' ';
-            buffer += mask.test(fap) ? '1' : '0';
-        }
-        fmt::format_to(std::back_inserter(buffer), "\n{}", next_index);
+        if (!(mask == last_mask)) set_mask_line(mask);
+        buffer += mask_line;
+        char text[24];
+        auto [end, ec] = std::to_chars(text, text + sizeof text, next_index);
+        buffer.append(text, static_cast<std::size_t>(end - text));
         const bool narrow = one_token_high_level();
         if (mask.test(kVisemeFap)) {
             const Viseme& v = source.viseme;
             if (narrow)
-                fmt::format_to(std::back_inserter(buffer), " {}", v.select1);
+                put_int(v.select1);
             else
-                fmt::format_to(std::back_inserter(buffer), " {} {} {} {}", v.select1, v.select2,
-                               v.blend, v.def);
+                for (int field : {v.select1, v.select2, v.blend, v.def})
+                    put_int(field);
         }
         if (mask.test(kExpressionFap)) {
             const Expression& e = source.expression;
             if (narrow)
-                fmt::format_to(std::back_inserter(buffer), " {}", e.select1);
+                put_int(e.select1);
             else
-                fmt::format_to(std::back_inserter(buffer), " {} {} {} {} {} {}", e.select1,
-                               e.intensity1, e.select2, e.intensity2, e.init_face, e.def);
+                for (int field : {e.select1, e.intensity1, e.select2, e.intensity2, e.init_face,
+                                  e.def})
+                    put_int(field);
         }
         for (int fap = 3; fap <= kFapCount; ++fap)
             if (mask.test(fap)) put_value(source.value(fap));
         buffer += '\n';
-        out.write(buffer.data(), static_cast<std::streamsize>(buffer.size()));
+        if (buffer.size() >= kBlock) flush_buffer();
         ++next_index;
     }
 
@@ -128,6 +156,7 @@ struct Writer::Impl {
     const WriteReport& finish() {
         if (!finished) {
             fill_to(header.frame_count);
+            flush_buffer();
             out.flush();
             finished = true;
         }
