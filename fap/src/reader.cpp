@@ -69,13 +69,18 @@ constexpr std::array<DeviationInfo, kDeviationCount> kDeviations{{
     {Deviation::high_level_fap,
      "high-level-fap",
      {P::greta_java, P::vreng},
-     "FAP 1 or 2 with its 4 or 6 fields: Greta Java and VREng read one token per FAP and "
-     "misread every later value"},
+     "FAP 1 or 2 with its 4 or 6 fields: Xface, Greta and visage show it, but Greta Java and "
+     "VREng read one token per FAP and misread every later value"},
     {Deviation::high_level_one_token,
      "high-level-one-token",
      {P::xface, P::greta, P::visage},
      "FAP 1 or 2 written as one token: Xface, Greta and visage expect 4 and 6 fields and "
      "misread every later value"},
+    {Deviation::high_level_with_low_level,
+     "high-level-with-low-level",
+     {P::xface},
+     "FAP 1 or 2 and low-level FAPs in one frame: Xface shows the viseme or expression and "
+     "skips every low-level FAP of that frame, lips and head included"},
     {Deviation::numbered_from_1,
      "numbered-from-1",
      {P::xface},
@@ -487,6 +492,10 @@ struct Reader::Impl {
         } else if (frame.mask.test(kVisemeFap) || frame.mask.test(kExpressionFap)) {
             deviate(Deviation::high_level_fap, number.column);
         }
+        if ((frame.mask.test(kVisemeFap) || frame.mask.test(kExpressionFap)) &&
+            frame.mask.count() > static_cast<std::size_t>(frame.mask.test(kVisemeFap)) +
+                                     static_cast<std::size_t>(frame.mask.test(kExpressionFap)))
+            deviate(Deviation::high_level_with_low_level, number.column);
 
         std::size_t k = 1;
         if (frame.mask.test(kVisemeFap)) {

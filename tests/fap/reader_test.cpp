@@ -156,7 +156,7 @@ TEST(Reader, IntegersWithAPlusSignAreIntegers) {
 TEST(Reader, VisemeAndExpressionFields) {
     const auto r = read_text("2.1 h 25 1\n" + mask_line({1, 2, 3, 48}) +
                              "\n0 4 10 63 1 1 40 2 20 1 0 120 -5200\n");
-    ASSERT_EQ(codes(r.diagnostics), Codes{"high-level-fap"});
+    ASSERT_EQ(codes(r.diagnostics), (Codes{"high-level-fap", "high-level-with-low-level"}));
     const Frame& f = r.frames.at(0);
     EXPECT_EQ(f.viseme, (Viseme{4, 10, 63, 1}));
     EXPECT_EQ(f.expression, (Expression{1, 40, 2, 20, 1, 0}));
@@ -164,9 +164,16 @@ TEST(Reader, VisemeAndExpressionFields) {
     EXPECT_EQ(f.value(48), -5200);
 }
 
+TEST(Reader, VisemesAloneInAFrameShowOnXface) {
+    // FAP 1 alone: Xface shows it; only the one-token readers misread it.
+    const auto r = read_text("2.1 h 25 2\n" + mask_line({1}) + "\n0 4 10 63 0\n" +
+                             mask_line({3, 48}) + "\n1 120 -5200\n");
+    ASSERT_EQ(codes(r.diagnostics), Codes{"high-level-fap"});
+}
+
 TEST(Reader, VisemeAndExpressionAsOneTokenEach) {
     const auto r = read_text("2.1 h 25 1\n" + mask_line({1, 2, 3, 48}) + "\n0 4 1 120 -5200\n");
-    ASSERT_EQ(codes(r.diagnostics), Codes{"high-level-one-token"});
+    ASSERT_EQ(codes(r.diagnostics), (Codes{"high-level-one-token", "high-level-with-low-level"}));
     const Frame& f = r.frames.at(0);
     EXPECT_EQ(f.viseme, (Viseme{4, 0, 0, 0}));
     EXPECT_EQ(f.expression, (Expression{1, 0, 0, 0, 0, 0}));

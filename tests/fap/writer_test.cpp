@@ -118,7 +118,7 @@ TEST(Writer, OneTokenHighLevelFapsForVrengAndGretaJava) {
         EXPECT_EQ(text, "2.1 test 25 1\n" + mask_line({1, 2, 48}) + "\n0 4 1 -5200\n");
         EXPECT_EQ(report.high_level_narrowed, 1);
         const auto r = read_text(text);
-        EXPECT_EQ(test::codes(r.diagnostics), std::vector<std::string>{"high-level-one-token"});
+        EXPECT_EQ(test::codes(r.diagnostics), (std::vector<std::string>{"high-level-one-token", "high-level-with-low-level"}));
         EXPECT_EQ(r.frames.at(0).viseme.select1, 4);
         EXPECT_EQ(r.frames.at(0).expression.select1, 1);
     }

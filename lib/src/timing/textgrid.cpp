@@ -247,6 +247,30 @@ const Tier& choose_tier(const std::vector<Tier>& tiers, const TimingOptions& opt
                                                               names.empty() ? "no tiers" : names));
 }
 
+// A syllable tier read with a phone tier beside it (as fapgen-speak and aligners write them):
+// each spoken phone belongs to the syllable that holds its midpoint, for lip synchronisation.
+void attach_phones(Timing& timing, const std::vector<Tier>& tiers, const Tier& chosen,
+                   const SourceText& source) {
+    const Tier* phones = nullptr;
+    for (const Tier& t : tiers)
+        if (&t != &chosen && t.intervals && phone_like(t.name)) {
+            phones = &t;
+            break;
+        }
+    if (!phones) return;
+    std::size_t s = 0;
+    for (const TierItem& p : phones->items) {
+        if (p.end <= p.start || is_silence_label(p.text)) continue;
+        const Ticks mid = p.start + (p.end - p.start) / 2;
+        while (s < timing.segments.size() && timing.segments[s].end <= mid)
+            ++s;
+        if (s == timing.segments.size()) break;
+        TimedSegment& syllable = timing.segments[s];
+        if (mid < syllable.start || is_silence_label(syllable.label)) continue;
+        syllable.phones.push_back({p.start, p.end, p.text, {source.file, p.line, p.column}});
+    }
+}
+
 } // namespace
 
 bool detect_textgrid(std::string_view head) {
@@ -282,6 +306,7 @@ Timing read_textgrid(std::istream& in, const std::string& file_name, const Timin
             "empty-timing",
             fmt::format("expected intervals in tier \"{}\", found none", tier.name));
     check_plausible_timing(timing, "seconds", options);
+    if (timing.level == SegmentLevel::syllable) attach_phones(timing, tiers, tier, source);
     return timing;
 }
 

@@ -32,11 +32,12 @@ enum class Deviation : std::uint8_t {
     decimal_value,
     high_level_fap,
     high_level_one_token,
+    high_level_with_low_level,
     numbered_from_1,
     skipped_frames,
     no_final_newline,
 };
-inline constexpr std::size_t kDeviationCount = 17;
+inline constexpr std::size_t kDeviationCount = 18;
 
 struct DeviationInfo {
     Deviation deviation;
