@@ -95,7 +95,7 @@ struct Writer::Impl {
     void emit(const Frame& source) {
         Mask mask = source.mask;
         const bool high_level = mask.test(kVisemeFap) || mask.test(kExpressionFap);
-        if (high_level && !options.target) {
+        if (high_level && !options.target && !options.keep_high_level) {
             mask.set(kVisemeFap, false);
             mask.set(kExpressionFap, false);
             ++report.high_level_dropped;
@@ -121,8 +121,8 @@ struct Writer::Impl {
             if (narrow)
                 put_int(e.select1);
             else
-                for (int field : {e.select1, e.intensity1, e.select2, e.intensity2, e.init_face,
-                                  e.def})
+                for (int field :
+                     {e.select1, e.intensity1, e.select2, e.intensity2, e.init_face, e.def})
                     put_int(field);
         }
         for (int fap = 3; fap <= kFapCount; ++fap)

@@ -118,10 +118,22 @@ TEST(Writer, OneTokenHighLevelFapsForVrengAndGretaJava) {
         EXPECT_EQ(text, "2.1 test 25 1\n" + mask_line({1, 2, 48}) + "\n0 4 1 -5200\n");
         EXPECT_EQ(report.high_level_narrowed, 1);
         const auto r = read_text(text);
-        EXPECT_EQ(test::codes(r.diagnostics), (std::vector<std::string>{"high-level-one-token", "high-level-with-low-level"}));
+        EXPECT_EQ(test::codes(r.diagnostics),
+                  (std::vector<std::string>{"high-level-one-token", "high-level-with-low-level"}));
         EXPECT_EQ(r.frames.at(0).viseme.select1, 4);
         EXPECT_EQ(r.frames.at(0).expression.select1, 1);
     }
+}
+
+TEST(Writer, KeepsHighLevelFapsInTheStandardLayoutWhenAsked) {
+    WriteOptions options;
+    options.keep_high_level = true;
+    WriteReport report;
+    const std::string text = write_text(header(1), {high_level_frame(0)}, options, &report);
+    EXPECT_EQ(text,
+              "2.1 test 25 1\n" + mask_line({1, 2, 48}) + "\n0 4 10 63 1 1 40 2 20 1 0 -5200\n");
+    EXPECT_EQ(report.high_level_dropped, 0);
+    EXPECT_EQ(report.high_level_narrowed, 0);
 }
 
 TEST(Writer, HighLevelFapsMaskedOffByDefault) {

@@ -18,6 +18,10 @@ struct WriteOptions {
     // them in the layout it reads: 4 and 6 fields for Xface, Greta and visage, one token each
     // for VREng and Greta Java.
     std::optional<Player> target;
+    // Keeps FAPs 1 and 2, in the standard 4- and 6-field layout that Xface, Greta and visage
+    // read, without targeting one player: for streams whose lips or expressions are meant to be
+    // high-level (`fapgen synth --lips viseme`).
+    bool keep_high_level = false;
 };
 
 // What a write had to change to reach the requested form.
