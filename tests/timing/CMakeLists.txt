@@ -13,12 +13,13 @@ gtest_discover_tests(timing_tests TEST_PREFIX timing. DISCOVERY_TIMEOUT 60)
 # The command line: `fapgen synth` on each format (cli_test.cmake describes each case).
 set(timing_cli_cases
     same-vp.lab same-vp.TextGrid same-vp-short.TextGrid same-vp.pho same-vp.segs
-    same-vp.marytts same-vp.psdur same-vp.marks same-vp.list same-vp-phones.lab
+    same-vp.marytts same-vp.psdur same-vp.marks same-vp.azure.jsonl same-vp.list same-vp-phones.lab
     same-vp-phones.TextGrid list-without-pw forced-format tier-option detect-note
     error-htk-unit error-htk-overlap error-htk-order error-htk-truncated error-htk-mismatch
     error-phones-mismatch error-textgrid-unit error-textgrid-overlap error-textgrid-truncated
     error-pho-unit error-pho-truncated error-festival-order error-festival-truncated
     error-marytts-unit error-flite-order error-polly-unit error-polly-truncated
+    error-azure-viseme error-azure-order
     error-list-unit error-list-truncated error-unknown-format)
 foreach(case ${timing_cli_cases})
   add_test(NAME timing.cli.${case}

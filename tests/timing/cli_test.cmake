@@ -112,6 +112,12 @@ elseif(CASE STREQUAL "error-polly-unit")
 elseif(CASE STREQUAL "error-polly-truncated")
   expect_error(bad.marks "{\"time\":300,\"type\":\"word\",\"value\":\"taai3\"}\n{\"time\":400,\"ty"
                "2:16" "found the end of the line")
+elseif(CASE STREQUAL "error-azure-viseme")
+  expect_error(bad.jsonl "{\"AudioOffset\": 3000000, \"VisemeId\": 22}\n" "1:38"
+               "expected \"VisemeId\" as a viseme ID from 0 to 21, found 22")
+elseif(CASE STREQUAL "error-azure-order")
+  expect_error(bad.jsonl "{\"AudioOffset\": 3000000, \"Duration\": 2100000, \"Text\": \"taai3\"}\n{\"AudioOffset\": 2000000, \"Duration\": 2300000, \"Text\": \"ping4\"}\n"
+               "2:1" "expected word events in time order")
 elseif(CASE STREQUAL "error-list-unit")
   expect_error(bad.list "taai 0 5 1 3 0 0 0.5 0\n" "1:8" "frames at 25 fps")
 elseif(CASE STREQUAL "error-list-truncated")

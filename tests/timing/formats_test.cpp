@@ -53,6 +53,7 @@ INSTANTIATE_TEST_SUITE_P(
                       Sample{"vp-short.TextGrid", "textgrid", true}, Sample{"vp.pho", "pho", true},
                       Sample{"vp.segs", "festival", true}, Sample{"vp.marytts", "marytts", true},
                       Sample{"vp.psdur", "flite", true}, Sample{"vp.marks", "polly", false},
+                      Sample{"vp.azure.jsonl", "azure", true},
                       Sample{"vp.list", "syllable-list", false},
                       Sample{"vp-speech.txt", "audacity", false}),
     [](const auto& test) {
@@ -142,6 +143,52 @@ TEST(Polly, LastMarkWithoutSilenceEndsAfterTheMedianGap) {
                          "{\"time\":500,\"type\":\"word\",\"start\":4,\"end\":5,\"value\":\"c\"}\n",
                          "w.marks");
     EXPECT_EQ(t.segments.back().end, 500 * kTicksPerMillisecond + 300 * kTicksPerMillisecond);
+}
+
+TEST(Azure, WordsAreSegmentsAndTheirVisemesPhones) {
+    Timing t = read_file("vp.azure.jsonl");
+    EXPECT_EQ(t.level, SegmentLevel::word);
+    const TimedSegment& taai = t.segments[1]; // after the silence from time 0
+    EXPECT_EQ(t.segments[0].label, "sil");
+    EXPECT_EQ(taai.label, "taai3");
+    ASSERT_EQ(taai.phones.size(), 3u); // t, aa, i as Azure IDs 19, 2, 6
+    EXPECT_EQ(taai.phones[0].label, "19");
+    EXPECT_EQ(taai.phones[0].start, taai.start);
+    EXPECT_EQ(taai.phones[1].label, "2");
+    EXPECT_EQ(taai.phones[1].end, taai.phones[2].start);
+    EXPECT_EQ(taai.phones[2].end, taai.end);
+    EXPECT_EQ(taai.phones[0].where.line, 3u);
+}
+
+TEST(Azure, SnakeCaseReadsTheSameAndPunctuationIsSkipped) {
+    std::string sdk = "{\"AudioOffset\": 1000000, \"Duration\": 2000000, \"Text\": \"taai3\"}\n"
+                      "{\"AudioOffset\": 1000000, \"VisemeId\": 19}\n"
+                      "{\"AudioOffset\": 3000000, \"Duration\": 0, \"Text\": \"，\", "
+                      "\"BoundaryType\": \"PunctuationBoundary\"}\n"
+                      "{\"AudioOffset\": 3500000, \"VisemeId\": 0}\n";
+    std::string snake = "{\"audio_offset\": 1000000, \"duration\": 2000000, \"text\": \"taai3\"}\n"
+                        "{\"audio_offset\": 1000000, \"viseme_id\": 19}\n"
+                        "{\"audio_offset\": 3500000, \"viseme_id\": 0}\n";
+    Timing a = read_text(sdk, "a.jsonl");
+    Timing b = read_text(snake, "b.jsonl");
+    EXPECT_EQ(a.format, "azure");
+    EXPECT_EQ(b.format, "azure");
+    EXPECT_EQ(spans(a), spans(b));
+    EXPECT_EQ(spans(a),
+              (std::vector<Span>{
+                  {0, 1000000, "sil"}, {1000000, 3000000, "taai3"}, {3000000, 3500000, "sil"}}));
+}
+
+TEST(Azure, VisemesOnlyGivePhones) {
+    Timing t = read_text("{\"AudioOffset\": 0, \"VisemeId\": 0}\n"
+                         "{\"AudioOffset\": 1000000, \"VisemeId\": 21}\n"
+                         "{\"AudioOffset\": 1500000, \"VisemeId\": 2}\n"
+                         "{\"AudioOffset\": 3000000, \"VisemeId\": 0}\n",
+                         "v.jsonl");
+    EXPECT_EQ(t.level, SegmentLevel::phone);
+    EXPECT_EQ(spans(t),
+              (std::vector<Span>{
+                  {0, 1000000, "sil"}, {1000000, 1500000, "21"}, {1500000, 3000000, "2"}}));
 }
 
 TEST(SyllableList, CarriesTheAnnotation) {

@@ -247,6 +247,25 @@ std::string polly_of(const std::vector<Span>& spans) {
     return out;
 }
 
+// Azure events in 100 ns ticks: a word boundary and a viseme per span, a silence viseme at each
+// pause and at the end of the audio.
+std::string azure_of(const std::vector<Span>& spans) {
+    std::string out;
+    for (const Span& s : spans) {
+        if (s.label == "sil")
+            out += fmt::format("{{\"AudioOffset\": {}, \"VisemeId\": 0}}\n", s.start * 10000LL);
+        else
+            out += fmt::format("{{\"AudioOffset\": {}, \"Duration\": {}, \"Text\": \"{}\"}}\n"
+                               "{{\"AudioOffset\": {}, \"VisemeId\": 2}}\n",
+                               s.start * 10000LL, (s.end - s.start) * 10000LL, s.label,
+                               s.start * 10000LL);
+    }
+    if (!spans.empty())
+        out +=
+            fmt::format("{{\"AudioOffset\": {}, \"VisemeId\": 0}}\n", spans.back().end * 10000LL);
+    return out;
+}
+
 std::string syllable_list_of(const Generated& g) {
     std::string out = "# syllable pause dur pw_boundary tone stressed P A D\n";
     int now = 0;
@@ -276,6 +295,8 @@ std::string timing_of(const Generated& g, std::string_view format, bool phones) 
         out = textgrid_of(spans, phones, phones);
     } else if (format == "polly") {
         out = polly_of(spans);
+    } else if (format == "azure") {
+        out = azure_of(spans);
     } else if (format == "marytts" || format == "festival") {
         out = format == "marytts" ? "#\n" : "separator ;\nnfields 1\n#\n";
         for (const Span& s : spans)

@@ -24,14 +24,16 @@ Timing read_audacity_checked(std::istream& in, const std::string& file_name,
 }
 
 // One row per format; detection tries them in this order, so more specific layouts come first:
-// TextGrid and Polly have unmistakable heads; the syllable list's 9 typed columns before .pho
-// (a name and numbers); xlabel's `#` header before the bare number layouts; HTK's integer
+// TextGrid, Polly and Azure have unmistakable heads; the syllable list's 9 typed columns before
+// .pho (a name and numbers); xlabel's `#` header before the bare number layouts; HTK's integer
 // times before Audacity's decimals.
-constexpr std::array<TimingFormat, 9> kFormats{{
+constexpr std::array<TimingFormat, 10> kFormats{{
     {"textgrid", "Praat TextGrid, long or short text form (--tier NAME picks the tier)", "seconds",
      detect_textgrid, read_textgrid},
     {"polly", "Amazon Polly speech marks: JSON lines of word and viseme marks", "milliseconds",
      detect_polly, read_polly},
+    {"azure", "Azure Speech SDK events: JSON lines of VisemeReceived and WordBoundary", "100 ns",
+     detect_azure, read_azure},
     {"syllable-list",
      "the original system's list: syllable pause dur pw_boundary tone stressed P A D",
      "milliseconds", detect_syllable_list, read_syllable_list},

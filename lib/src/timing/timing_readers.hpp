@@ -15,6 +15,9 @@ Timing read_textgrid(std::istream& in, const std::string& file_name, const Timin
 bool detect_polly(std::string_view head);
 Timing read_polly(std::istream& in, const std::string& file_name, const TimingOptions& options);
 
+bool detect_azure(std::string_view head);
+Timing read_azure(std::istream& in, const std::string& file_name, const TimingOptions& options);
+
 bool detect_syllable_list(std::string_view head);
 Timing read_syllable_list(std::istream& in, const std::string& file_name,
                           const TimingOptions& options);
