@@ -1,0 +1,159 @@
+// The phone notations fapgen reads, each with a table from its phones to MPEG-4 visemes
+// (docs/phone-sets.md): which set an utterance's labels are in, the mouth shapes its phones
+// make, and the split of a romanised syllable into initial and final parts when only syllable
+// timing is known.
+#pragma once
+
+#include "fapgen/fap/diagnostic.hpp"
+#include "fapgen/synth/lips/visemes.hpp"
+#include "fapgen/synth/model.hpp"
+#include "fapgen/synth/time.hpp"
+#include "fapgen/synth/utterance.hpp"
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace fapgen::synth::lips {
+
+enum class PhoneSet : std::uint8_t {
+    jyutping,   // Jyutping initials, nuclei, codas and finals (tone digits ignored)
+    pinyin,     // Pinyin initials and finals, parts of finals (tone digits ignored)
+    espeak_yue, // espeak-ng yue-Latn-jyutping phoneme mnemonics
+    espeak_cmn, // espeak-ng cmn-latn-pinyin phoneme mnemonics
+    xsampa,     // X-SAMPA as MBROLA voices write it
+    arpabet,    // ARPAbet's 39 phones, any case, stress digits ignored
+    polly,      // Amazon Polly viseme codes
+    azure,      // Azure / SAPI viseme IDs 0-21
+};
+inline constexpr std::size_t kPhoneSetCount = 8;
+
+struct PhoneSetInfo {
+    PhoneSet set;
+    std::string_view key; // reports and settings
+    std::string_view description;
+};
+
+inline constexpr std::array<PhoneSetInfo, kPhoneSetCount> kPhoneSets{{
+    {PhoneSet::jyutping, "jyutping", "Jyutping initials and final parts"},
+    {PhoneSet::pinyin, "pinyin", "Pinyin initials and final parts"},
+    {PhoneSet::espeak_yue, "espeak-yue", "espeak-ng yue-Latn-jyutping phonemes"},
+    {PhoneSet::espeak_cmn, "espeak-cmn", "espeak-ng cmn-latn-pinyin phonemes"},
+    {PhoneSet::xsampa, "xsampa", "X-SAMPA (MBROLA)"},
+    {PhoneSet::arpabet, "arpabet", "ARPAbet (Festival, flite, MaryTTS, CMUdict)"},
+    {PhoneSet::polly, "polly", "Amazon Polly visemes"},
+    {PhoneSet::azure, "azure", "Azure viseme IDs 0-21"},
+}};
+
+constexpr std::span<const PhoneSetInfo> phone_set_table() {
+    return kPhoneSets;
+}
+constexpr const PhoneSetInfo& phone_set_info(PhoneSet s) {
+    return kPhoneSets[static_cast<std::size_t>(s)];
+}
+constexpr std::optional<PhoneSet> find_phone_set(std::string_view key) {
+    for (const PhoneSetInfo& s : kPhoneSets)
+        if (s.key == key) return s.set;
+    return std::nullopt;
+}
+
+// One viseme of a phone, over a share of the phone's duration.
+struct VisemeStep {
+    Viseme viseme;
+    double share;           // of the phone's duration; a phone's shares sum to 1
+    double amplitude = 1.0; // share of the viseme's targets to reach
+    bool operator==(const VisemeStep&) const = default;
+};
+
+// What a phone does with the mouth: one viseme, or a sequence (diphthongs, finals with codas).
+struct PhoneMouth {
+    std::vector<VisemeStep> steps;
+    PhoneClass phone_class = PhoneClass::vowel; // of the phone; later steps of a sequence take
+                                                // their viseme's own class (viseme_class)
+    bool transparent = false;                   // h: takes the next shape's viseme
+    bool unreleased = false;                    // Cantonese -p -t -k: closed, not released
+    bool operator==(const PhoneMouth&) const = default;
+};
+
+// The class a viseme's own phones have: pbm bilabial, fv labiodental, o and u rounded, ...
+PhoneClass viseme_class(Viseme viseme);
+
+// The mouth of a phone label of `set`, or nullopt when the set has no such phone. Silence
+// labels (sil sp pau _ _: _| and the empty label, Polly "sil", Azure "0") are class pause.
+std::optional<PhoneMouth> phone_mouth(PhoneSet set, std::string_view phone);
+
+// Every phone label the set's table maps (silences included), for docs and help.
+std::vector<std::string> phone_inventory(PhoneSet set);
+
+// The set an utterance's phone labels are in: Polly timing -> polly, Azure -> azure, phones
+// split from syllables ("romanisation") -> the language's romanisation. Otherwise the set that
+// maps the most non-silent labels among espeak-ng of the language, the romanisation, X-SAMPA and
+// ARPAbet, ties going to the earlier in that order; MBROLA .pho puts X-SAMPA first and Festival,
+// flite and MaryTTS put ARPAbet first.
+PhoneSet choose_phone_set(const PhoneOrigin& origin, Language language,
+                          std::span<const Phone> phones);
+
+// The utterance's phones as mouth shapes tiling [0, u.end]: each phone's steps over their
+// shares of its interval, Viseme::sil pause shapes in the gaps, a transparent phone (h) with the
+// viseme of the next shape that is not transparent. An unknown phone warns ("unknown-phone", at
+// the phone) and becomes the neutral shape (Viseme::sil, class tongue, so that its neighbours
+// show through); with `strict` it throws fapgen::Error there instead.
+Timeline<MouthShape> mouth_shapes(const Utterance& u, PhoneSet set, const DiagnosticSink& warnings,
+                                  bool strict);
+
+// How a syllable's time is shared between its initial and the parts of its final when the
+// timing has syllables only (docs/phone-sets.md, "Splitting syllables").
+struct SyllableSplitSettings {
+    // Nominal initial durations at the reference syllable, by class (ms): espeak-ng's measured
+    // initials (18-46 ms unaspirated and aspirated stops, 60-120 ms nasals, fricatives,
+    // affricates, glides) and Cantonese VOT (Ng & Wong 2009: aspirated far longer).
+    double unaspirated_stop_ms = 40;      // b d g
+    double aspirated_stop_ms = 70;        // p t k
+    double nasal_ms = 70;                 // m n ng
+    double lateral_ms = 60;               // l
+    double fricative_ms = 90;             // f s h, Pinyin sh x
+    double retroflex_r_ms = 70;           // Pinyin r
+    double unaspirated_affricate_ms = 70; // z, Pinyin zh j
+    double aspirated_affricate_ms = 100;  // c, Pinyin ch q
+    double glide_ms = 50;                 // Jyutping j w
+    double labialisation_ms = 40;         // the w of gw kw, after the stop
+    // Initials do not trade duration with finals (Mandarin and Cantonese corpora: no
+    // initial-final compensation), so the nominal durations scale with the syllable only
+    // within a clamp.
+    double reference_syllable_ms = 220;
+    double min_scale = 0.6;
+    double max_scale = 1.2;
+    // Never a half split: an initial takes at most this share of its syllable.
+    double max_initial_share = 0.4;
+    // p b m close the lips for at least this many frames (when the cap allows): a closure
+    // shorter than a frame can fall between samples.
+    double bilabial_min_frames = 1;
+    // Inside the final. Nucleus and coda 65/35: the short [a] of Cantonese [an] [ai] (Lee,
+    // Speech Prosody 2012: the rime is timed as one unit).
+    double coda_share = 0.35;
+    // Stop codas -p -t -k are short (Zhang 2022: stop syllables are shorter; espeak-ng gives
+    // them 0 ms).
+    double stop_coda_share = 0.30;
+    // A Mandarin medial glide takes the start of its final.
+    double medial_share = 0.25;
+    // Diphthongs (a vowel and a glide coda): first part 60 %, as Rhubarb splits them.
+    double diphthong_first_share = 0.60;
+    // Triphthongs: medial, nucleus, offglide.
+    double triphthong_shares[3] = {0.25, 0.45, 0.30};
+};
+
+// A syllable's parts with their times, tiling `time` exactly in integer ticks: the initial (if
+// any; gw kw as a stop and "w") and the parts of the final, labelled in the jyutping (yue) or
+// pinyin (cmn) phone set. Codas are written as in Jyutping ("i" "u" "m" "n" "ng"); the stop
+// codas "-p" "-t" "-k" (unreleased); the [y] glide of Jyutping eoi "yu"; Pinyin finals spelled
+// out by sound ("ao" -> "a" "u", "ong" -> "u" "ng", "ie" -> "i" "ê"), the apical vowel "-i".
+// A syllable that is not of the romanisation is one part, its text.
+std::vector<Timed<std::string>> split_syllable_phones(std::string_view syllable, Language language,
+                                                      Interval time, FrameClock clock,
+                                                      const SyllableSplitSettings& settings = {});
+
+} // namespace fapgen::synth::lips
