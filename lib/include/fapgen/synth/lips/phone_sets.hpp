@@ -138,12 +138,13 @@ struct SyllableSplitSettings {
     // Stop codas -p -t -k are short (Zhang 2022: stop syllables are shorter; espeak-ng gives
     // them 0 ms).
     double stop_coda_share = 0.30;
-    // A Mandarin medial glide takes the start of its final.
+    // A Mandarin medial glide takes the start of its final (also where Pinyin spells it y or w:
+    // at 220 ms that is 55 ms, near the glide's nominal 50 ms).
     double medial_share = 0.25;
     // Diphthongs (a vowel and a glide coda): first part 60 %, as Rhubarb splits them.
     double diphthong_first_share = 0.60;
     // Triphthongs: medial, nucleus, offglide.
-    double triphthong_shares[3] = {0.25, 0.45, 0.30};
+    std::array<double, 3> triphthong_shares{0.25, 0.45, 0.30};
 };
 
 // A syllable's parts with their times, tiling `time` exactly in integer ticks: the initial (if
