@@ -3,8 +3,10 @@
 // finals, the Pinyin syllable table, the phoneme events espeak-ng emits, ARPAbet's 39, Polly's
 // viseme codes, Azure's IDs, X-SAMPA symbols), not taken from the tables under test.
 #include "fapgen/synth/lips/phone_sets.hpp"
+#include "fapgen/synth/timing.hpp"
 
 #include <cmath>
+#include <fstream>
 #include <gtest/gtest.h>
 #include <numeric>
 #include <sstream>
@@ -567,6 +569,45 @@ TEST(SplitSyllable, PartsTileInitialsStayShortAndBilabialsLastAFrame) {
                 // deterministic
                 EXPECT_EQ(split_syllable_phones(syllable, language, time, clock), parts);
             }
+}
+
+// The bundled example's syllable timing, split and shaped as the lip layer sees it.
+TEST(SplitSyllable, TheExampleSplitsIntoMappedPartsAndShapes) {
+    std::ifstream in(std::string(FAPGEN_EXAMPLES) + "/victoria-peak.txt");
+    Timing timing = read_timing(in, "victoria-peak.txt", std::string_view("audacity"));
+    Utterance u;
+    u.phone_origin = {"romanisation"};
+    std::size_t syllable = 0;
+    for (const TimedSegment& s : timing.segments) {
+        u.end = std::max(u.end, s.end);
+        if (is_silence_label(s.label)) continue;
+        for (auto& part :
+             split_syllable_phones(s.label, Language::yue, {s.start, s.end}, FrameClock{25}))
+            u.phones.push_back(part.time, Phone{part.value, s.where, syllable});
+        ++syllable;
+    }
+    ASSERT_EQ(syllable, 28u);
+    u.language = Language::yue;
+    const PhoneSet set = choose_phone_set(u);
+    EXPECT_EQ(set, PhoneSet::jyutping);
+    std::vector<Diagnostic> warnings;
+    auto shapes = mouth_shapes(
+        u, set, [&](const Diagnostic& d) { warnings.push_back(d); }, true);
+    EXPECT_TRUE(warnings.empty());
+    expect_tiles(shapes, 7410 * kMs);
+    auto viseme_at = [&](Ticks t) { return shapes.find(t)->value.viseme; };
+    EXPECT_EQ(viseme_at(520 * kMs), Viseme::pbm);  // ping4 at 0.51 s opens with p
+    EXPECT_EQ(viseme_at(3010 * kMs), Viseme::sz);  // sing3 at 3.0 s
+    EXPECT_EQ(viseme_at(6690 * kMs), Viseme::pbm); // bei2 at 6.68 s
+    // ham3 at 5.38 s: h shows the reduced vowel after it, and stays weak...
+    EXPECT_EQ(viseme_at(5390 * kMs), Viseme::aa);
+    EXPECT_EQ(shapes.find(5390 * kMs)->value.amplitude, 0.7);
+    EXPECT_EQ(shapes.find(5390 * kMs)->value.phone_class, PhoneClass::glottal);
+    EXPECT_EQ(viseme_at(5610 * kMs), Viseme::pbm); // ...and ends closed on -m
+    EXPECT_EQ(viseme_at(5200 * kMs), Viseme::fv);  // fu2 at 5.19 s
+    EXPECT_EQ(viseme_at(1230 * kMs), Viseme::sil); // the pause at 1.2-1.26 s
+    EXPECT_EQ(viseme_at(6490 * kMs), Viseme::sz);  // zit3 at 6.48 s
+    EXPECT_EQ(viseme_at(6670 * kMs), Viseme::td);  // ...ends on the unreleased -t
 }
 
 TEST(SplitSyllable, NotOfTheRomanisationIsOnePart) {

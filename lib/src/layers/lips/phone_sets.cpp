@@ -749,6 +749,14 @@ PhoneSet choose_phone_set(const PhoneOrigin& origin, Language language,
     return best;
 }
 
+PhoneSet choose_phone_set(const Utterance& u) {
+    std::vector<Phone> phones;
+    phones.reserve(u.phones.size());
+    for (const Timed<Phone>& p : u.phones)
+        phones.push_back(p.value);
+    return choose_phone_set(u.phone_origin, u.language, phones);
+}
+
 Timeline<MouthShape> mouth_shapes(const Utterance& u, PhoneSet set, const DiagnosticSink& warnings,
                                   bool strict) {
     std::vector<Timed<MouthShape>> shapes;

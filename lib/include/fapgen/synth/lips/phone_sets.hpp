@@ -96,6 +96,8 @@ std::vector<std::string> phone_inventory(PhoneSet set);
 // flite and MaryTTS put ARPAbet first.
 PhoneSet choose_phone_set(const PhoneOrigin& origin, Language language,
                           std::span<const Phone> phones);
+// The same for an utterance's origin, language and phones.
+PhoneSet choose_phone_set(const Utterance& u);
 
 // The utterance's phones as mouth shapes tiling [0, u.end]: each phone's steps over their
 // shares of its interval, Viseme::sil pause shapes in the gaps, a transparent phone (h) with the
