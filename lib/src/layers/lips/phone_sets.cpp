@@ -1,5 +1,5 @@
 // Phone -> viseme tables, one per phone set, written as rows: a label, its viseme steps
-// ("o:65 kg:35": o over 65 % of the phone, then kg; "aa*0.7": [a] reached at 70 %), its class
+// ("o:65 kg:35": o over 65 % of the phone, then kg; "aa*70": [a] reached at 70 %), its class
 // and flags. The choices follow the MPEG-4 viseme classes and the published Chinese tables of
 // Azure (zh-HK, zh-CN) and Polly (cmn-CN), as docs/phone-sets.md lists them.
 #include "fapgen/synth/lips/phone_sets.hpp"
@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <charconv>
 #include <cmath>
 #include <fmt/format.h>
 #include <map>
@@ -54,7 +55,7 @@ constexpr Row kJyutping[] = {
     {"j", "i", PC::vowel},
     // nuclei (and the glide codas i u, and eoi's [y] glide "yu")
     {"aa", "aa", PC::vowel},
-    {"a", "aa*0.7", PC::vowel}, // [ɐ], short and less open
+    {"a", "aa*70", PC::vowel}, // [ɐ], short and less open
     {"e", "e", PC::vowel},
     {"i", "i", PC::vowel},
     {"o", "o", PC::rounded},
@@ -88,7 +89,7 @@ constexpr Row kPinyin[] = {
     {"ê", "e", PC::vowel}, // [ɛ]
     {"i", "i", PC::vowel},          {"u", "u", PC::rounded},
     {"ü", "u", PC::rounded},        {"er", "r", PC::vowel},
-    {"-i", "i*0.6", PC::vowel}, // apical, after z c s zh ch sh r
+    {"-i", "i*60", PC::vowel}, // apical, after z c s zh ch sh r
 };
 
 // ---- espeak-ng yue-Latn-jyutping phoneme mnemonics --------------------------------------------
@@ -113,9 +114,9 @@ constexpr Row kEspeakYue[] = {
     {"aa", "aa", PC::vowel},
     {"aai", "aa:60 i:40", PC::vowel},
     {"aau", "aa:60 u:40", PC::vowel},
-    {"a", "aa*0.7", PC::vowel},
-    {"ai", "aa:60*0.7 i:40", PC::vowel},
-    {"au", "aa:60*0.7 u:40", PC::vowel},
+    {"a", "aa*70", PC::vowel},
+    {"ai", "aa:60*70 i:40", PC::vowel},
+    {"au", "aa:60*70 u:40", PC::vowel},
     {"e", "e", PC::vowel},
     {"ei", "e:60 i:40", PC::vowel},
     {"eu", "e:60 u:40", PC::vowel},
@@ -130,7 +131,7 @@ constexpr Row kEspeakYue[] = {
     {"eo", "o", PC::rounded},
     {"eoi", "o:60 u:40", PC::rounded}, // ends in [y]
     {"yu", "u", PC::rounded},
-    {"ang", "aa:65*0.7 kg:35", PC::vowel},
+    {"ang", "aa:65*70 kg:35", PC::vowel},
     {"aang", "aa:65 kg:35", PC::vowel},
     {"eng", "e:65 kg:35", PC::vowel},
     {"ing", "i:65 kg:35", PC::vowel},
@@ -169,14 +170,14 @@ constexpr Row kEspeakCmn[] = {
     {";", "i", PC::vowel},
     {"A", "aa", PC::vowel},
     {"a", "aa", PC::vowel},
-    {"@", "e*0.7", PC::vowel}, // reduced
+    {"@", "e*70", PC::vowel}, // reduced
     {"@r", "r", PC::vowel},
     {"E", "e", PC::vowel},
     {"o", "o", PC::rounded},
     {"o-", "e", PC::vowel},
     {"i", "i", PC::vowel},
-    {"i.", "i*0.6", PC::vowel}, // apical
-    {"i[", "i*0.6", PC::vowel},
+    {"i.", "i*60", PC::vowel}, // apical
+    {"i[", "i*60", PC::vowel},
     {"u", "u", PC::rounded},
     {"y", "u", PC::rounded},
     {"ai", "aa:60 i:40", PC::vowel},
@@ -192,9 +193,9 @@ constexpr Row kEspeakCmn[] = {
     {"uai", "u:25 aa:45 i:30", PC::rounded},
     {"uei", "u:25 e:45 i:30", PC::rounded},
     {"uo", "u:25 o:75", PC::rounded},
-    {"u@", "u:25 e:75*0.7", PC::rounded},
+    {"u@", "u:25 e:75*70", PC::rounded},
     {"y&", "u:25 aa:75", PC::rounded},
-    {"y@", "u:25 e:75*0.7", PC::rounded},
+    {"y@", "u:25 e:75*70", PC::rounded},
     {"yE", "u:25 e:75", PC::rounded},
     {"yi", "u:25 i:75", PC::rounded},
     {"yu", "u", PC::rounded},
@@ -263,10 +264,10 @@ constexpr Row kXsampa[] = {
     {"W", "u", PC::rounded},
     {"i", "i", PC::vowel},
     {"I", "i", PC::vowel},
-    {"1", "i*0.6", PC::vowel},   // [ɨ]
-    {"i\\", "i*0.6", PC::vowel}, // apical
-    {"i`", "i*0.6", PC::vowel},
-    {"M", "i*0.6", PC::vowel}, // [ɯ]
+    {"1", "i*60", PC::vowel},   // [ɨ]
+    {"i\\", "i*60", PC::vowel}, // apical
+    {"i`", "i*60", PC::vowel},
+    {"M", "i*60", PC::vowel}, // [ɯ]
     {"y", "u", PC::rounded},
     {"Y", "u", PC::rounded},
     {"}", "u", PC::rounded},
@@ -275,8 +276,8 @@ constexpr Row kXsampa[] = {
     {"e", "e", PC::vowel},
     {"E", "e", PC::vowel},
     {"7", "e", PC::vowel},
-    {"@", "e*0.7", PC::vowel},
-    {"3", "e*0.7", PC::vowel},
+    {"@", "e*70", PC::vowel},
+    {"3", "e*70", PC::vowel},
     {"@`", "r", PC::vowel},
     {"3`", "r", PC::vowel},
     {"a`", "r", PC::vowel},
@@ -290,15 +291,15 @@ constexpr Row kXsampa[] = {
     {"A", "aa", PC::vowel},
     {"{", "aa", PC::vowel},
     {"&", "aa", PC::vowel},
-    {"6", "aa*0.7", PC::vowel},
-    {"V", "aa*0.7", PC::vowel},
+    {"6", "aa*70", PC::vowel},
+    {"V", "aa*70", PC::vowel},
 };
 
 // ---- ARPAbet: the 39 phones, and TS DZ AX as some lexicons add them ---------------------------
 constexpr Row kArpabet[] = {
     {"AA", "aa", PC::vowel},
     {"AE", "aa", PC::vowel},
-    {"AH", "aa*0.7", PC::vowel},
+    {"AH", "aa*70", PC::vowel},
     {"AO", "o", PC::rounded},
     {"AW", "aa:60 u:40", PC::vowel},
     {"AY", "aa:60 i:40", PC::vowel},
@@ -337,7 +338,7 @@ constexpr Row kArpabet[] = {
     {"ZH", "ch", PC::postalveolar},
     {"TS", "sz", PC::sibilant},
     {"DZ", "sz", PC::sibilant},
-    {"AX", "aa*0.7", PC::vowel},
+    {"AX", "aa*70", PC::vowel},
 };
 
 // ---- Amazon Polly visemes ---------------------------------------------------------------------
@@ -345,7 +346,7 @@ constexpr Row kPolly[] = {
     {"p", "pbm", PC::bilabial},    {"t", "td", PC::tongue}, {"S", "ch", PC::postalveolar},
     {"J", "ch", PC::postalveolar}, {"T", "th", PC::tongue}, {"f", "fv", PC::labiodental},
     {"k", "kg", PC::tongue},       {"i", "i", PC::vowel},   {"r", "r", PC::tongue},
-    {"s", "sz", PC::sibilant},     {"u", "u", PC::rounded}, {"@", "e*0.7", PC::vowel},
+    {"s", "sz", PC::sibilant},     {"u", "u", PC::rounded}, {"@", "e*70", PC::vowel},
     {"a", "aa", PC::vowel},        {"e", "e", PC::vowel},   {"E", "e", PC::vowel},
     {"o", "o", PC::rounded},       {"O", "o", PC::rounded},
 };
@@ -400,7 +401,17 @@ std::span<const Row> rows_of(PhoneSet set) {
 // Silence labels every set accepts besides is_silence_label's: espeak-ng's pauses.
 constexpr std::string_view kExtraSilences[] = {"_:", "_|"};
 
-// "o:65 kg:35" -> steps; shares not written split what is left equally.
+// A whole percentage of a table row.
+int percent(std::string_view digits) {
+    int value = 0;
+    auto [end, error] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
+    if (error != std::errc{} || end != digits.data() + digits.size() || value <= 0 || value > 100)
+        throw std::logic_error(fmt::format("phone table: bad percentage '{}'", digits));
+    return value;
+}
+
+// "o:65 kg:35" -> steps (shares and amplitudes in whole percent); shares not written split what
+// is left equally.
 std::vector<VisemeStep> parse_steps(std::string_view spec) {
     std::vector<VisemeStep> steps;
     double written = 0;
@@ -412,14 +423,12 @@ std::vector<VisemeStep> parse_steps(std::string_view spec) {
         pos = end == spec.npos ? spec.size() : end + 1;
         if (item.empty()) continue;
         VisemeStep step{Viseme::sil, -1, 1.0};
-        std::size_t star = item.find('*');
-        if (star != item.npos) {
-            step.amplitude = std::stod(std::string(item.substr(star + 1)));
+        if (std::size_t star = item.find('*'); star != item.npos) {
+            step.amplitude = percent(item.substr(star + 1)) / 100.0;
             item = item.substr(0, star);
         }
-        std::size_t colon = item.find(':');
-        if (colon != item.npos) {
-            step.share = std::stod(std::string(item.substr(colon + 1))) / 100.0;
+        if (std::size_t colon = item.find(':'); colon != item.npos) {
+            step.share = percent(item.substr(colon + 1)) / 100.0;
             written += step.share;
             item = item.substr(0, colon);
         } else {
