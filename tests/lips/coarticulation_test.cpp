@@ -406,6 +406,31 @@ TEST(LipTrack, LongPausesAreClosedInTheMiddle) {
     }
 }
 
+TEST(LipTrack, AClosedPauseSeparatesWhatComesBeforeFromWhatFollows) {
+    const LipSettings settings;
+    for (int fps : {25, 60}) {
+        const Ticks period = frame_period(fps);
+        const Seg gap{Viseme::sil, PhoneClass::pause, 3 * period};
+        auto base = timeline({pause(200), aa(200), gap, ii(200), pause(200)});
+        auto other_before = timeline({pause(200), uu(200), gap, ii(200), pause(200)});
+        auto other_after = timeline({pause(200), aa(200), gap, uu(200), pause(200)});
+        Sampled a = sample_all(base, settings, fps);
+        Sampled b = sample_all(other_before, settings, fps);
+        Sampled c = sample_all(other_after, settings, fps);
+        auto frames = led_frames(base[2], fps, a.frames.size());
+        ASSERT_EQ(frames.size(), 3u);
+        // The pause's last frame moves towards what follows only; its first frame away from
+        // what came before only.
+        EXPECT_EQ(a.frames[frames.back()], b.frames[frames.back()]) << fps;
+        EXPECT_EQ(a.visemes[frames.back()], b.visemes[frames.back()]) << fps;
+        EXPECT_EQ(a.frames[frames.front()], c.frames[frames.front()]) << fps;
+        EXPECT_EQ(a.visemes[frames.front()], c.visemes[frames.front()]) << fps;
+        // ... and they do move: the neighbour on their own side shows.
+        EXPECT_NE(a.frames[frames.front()], b.frames[frames.front()]) << fps;
+        EXPECT_NE(a.frames[frames.back()], c.frames[frames.back()]) << fps;
+    }
+}
+
 TEST(LipTrack, ShortPausesKeepTheBlend) {
     const LipSettings settings;
     for (int fps : {25, 60}) {
@@ -425,6 +450,61 @@ TEST(LipTrack, ShortPausesKeepTheBlend) {
                 EXPECT_LT(v[at(4)] + v[at(5)], 0) << "lips apart";
                 EXPECT_NE(out.visemes[k].select1, Viseme::sil);
             }
+        }
+    }
+}
+
+TEST(LipTrack, SpeechStartsAndEndsAtRest) {
+    const LipSettings settings;
+    auto shapes = timeline({pause(200), aa(200), pause(400), ii(200), pause(250)});
+    for (int fps : {25, 60}) {
+        Sampled out = sample_all(shapes, settings, fps);
+        EXPECT_TRUE(all_zero(out.frames.front())) << fps;
+        EXPECT_TRUE(all_zero(out.frames.back())) << fps;
+        EXPECT_EQ(out.visemes.front(), (VisemeValue{Viseme::sil, Viseme::sil, 63}));
+        // Across each closed pause the jaw only closes, then only opens: no bump.
+        for (std::size_t i : {0u, 2u, 4u}) {
+            auto frames = led_frames(shapes[i], fps, out.frames.size());
+            std::size_t k = 0;
+            while (k + 1 < frames.size() &&
+                   out.frames[frames[k + 1]][at(3)] <= out.frames[frames[k]][at(3)])
+                ++k;
+            for (; k + 1 < frames.size(); ++k)
+                EXPECT_GE(out.frames[frames[k + 1]][at(3)], out.frames[frames[k]][at(3)])
+                    << fps << " fps, pause " << i << ", frame " << frames[k + 1];
+        }
+    }
+}
+
+// -(F4 + F5): how far apart the lips are, in MNS.
+double aperture(const LipFrame& v) {
+    return -(v[at(4)] + v[at(5)]);
+}
+
+TEST(LipTrack, LipsCloseTowardsABilabialAndOpenFromIt) {
+    const LipSettings settings;
+    for (int fps : {25, 60}) {
+        for (Seg first : {pause(300), aa(200), ii(250)}) {
+            auto shapes = timeline({pause(200), first, p(40), aa(220), pause(200)});
+            Sampled out = sample_all(shapes, settings, fps);
+            // From the middle of what comes before to the closure, the lips only close; from
+            // the closure to the vowel's middle they only open.
+            auto before = led_frames(shapes[1], fps, out.frames.size());
+            auto after = led_frames(shapes[3], fps, out.frames.size());
+            std::size_t from = before[before.size() / 2], to = after[after.size() / 2];
+            std::size_t shut = from;
+            while (shut < to && !closed(out.frames[shut], settings.closure_margin))
+                ++shut;
+            ASSERT_LT(shut, to) << fps;
+            for (std::size_t k = from; k < shut; ++k)
+                EXPECT_GE(aperture(out.frames[k]) + 1e-9, aperture(out.frames[k + 1]))
+                    << fps << " fps, frame " << k;
+            std::size_t open = shut;
+            while (closed(out.frames[open + 1], settings.closure_margin))
+                ++open;
+            for (std::size_t k = open; k < to; ++k)
+                EXPECT_LE(aperture(out.frames[k]), aperture(out.frames[k + 1]) + 1e-9)
+                    << fps << " fps, frame " << k;
         }
     }
 }
@@ -451,6 +531,7 @@ TEST(LipTrack, TheMouthLeadsTheSoundByAtMostOneFrame) {
         std::int64_t apex = jaw_apex(sample_all(shapes, settings, c.fps));
         EXPECT_LE(apex, audio) << c.fps << ": the mouth must not lag the sound";
         EXPECT_GE(apex, audio - 1) << c.fps << ": the mouth leads by one frame at most";
+        EXPECT_EQ(apex, audio - 1) << c.fps << ": the default lead is one frame";
         // The lead is really there: with no lead the apex is the audio's frame.
         LipSettings no_lead;
         no_lead.lead_frames = 0;

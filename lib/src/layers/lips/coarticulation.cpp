@@ -137,9 +137,16 @@ void LipTrack::find_rule_frames(const Timeline<MouthShape>& shapes) {
                           first_led_frame_at_or_after(iv.end) - 1};
     };
     auto is_pause = [&](std::size_t i) { return shapes[i].value.phone_class == PhoneClass::pause; };
+    // A pause's frames; a final pause goes on to the end of the stream (the lead shows frames
+    // past the last shape's end).
+    auto pause_frames = [&](std::size_t i) {
+        FrameRange r = frames_of(shapes[i].time);
+        if (i + 1 == n) r.last = std::numeric_limits<std::int64_t>::max() / 2;
+        return r;
+    };
     // A pause's closed span: its frames but the first and the last, when it has enough.
     auto closed_span = [&](std::size_t i) -> std::optional<FrameRange> {
-        FrameRange r = frames_of(shapes[i].time);
+        FrameRange r = pause_frames(i);
         if (count(r.first, r.last) < settings_.closed_pause_min_frames) return std::nullopt;
         return FrameRange{r.first + 1, r.last - 1};
     };
@@ -155,7 +162,9 @@ void LipTrack::find_rule_frames(const Timeline<MouthShape>& shapes) {
         const Timed<MouthShape>& shape = shapes[i];
         const Interval audio = shape.time;
         if (shape.value.phone_class == PhoneClass::pause) {
-            if (auto span = closed_span(i)) closed_.push_back(*span);
+            FrameRange r = pause_frames(i);
+            if (count(r.first, r.last) >= settings_.closed_pause_min_frames)
+                closed_.push_back({r.first, r.last, i});
             continue;
         }
         if (shape.value.phone_class == PhoneClass::labiodental) {
@@ -225,7 +234,7 @@ void LipTrack::find_rule_frames(const Timeline<MouthShape>& shapes) {
         }
         // A final bilabial keeps the lips shut into the pause after it.
         if (settings_.final_closure_hold_frames > 0 && i + 1 < n && is_pause(i + 1)) {
-            FrameRange pause = frames_of(shapes[i + 1].time);
+            FrameRange pause = pause_frames(i + 1);
             std::int64_t last =
                 std::min(pause.last, pause.first + settings_.final_closure_hold_frames - 1);
             if (auto span = closed_span(i + 1)) last = std::min(last, span->first - 1);
@@ -250,7 +259,7 @@ void LipTrack::seek(std::int64_t frame, double time) const {
             std::partition_point(shapes_.begin(), shapes_.end(),
                                  [&](const Shape& s) { return s.end + window_ <= time; }) -
             shapes_.begin());
-        auto before = [&](const FrameRange& r) { return r.last < frame; };
+        auto before = [&](const auto& r) { return r.last < frame; };
         c.closure = static_cast<std::size_t>(
             std::partition_point(closure_.begin(), closure_.end(), before) - closure_.begin());
         c.closed = static_cast<std::size_t>(
@@ -272,16 +281,58 @@ bool LipTrack::in_ranges(const std::vector<FrameRange>& ranges, std::size_t& cur
     return cursor < ranges.size() && ranges[cursor].first <= frame;
 }
 
+// Which shapes speak at a frame. A closed pause's first frame hears only the pause and what
+// came before it, its last frame only the pause and what follows, so that the mouth closes
+// and opens across it without opening in between. The opening group does not hear across a
+// bilabial: before one, the shapes after it have no say on the opening, and after it, those
+// before it (the lips close towards a p and open from it, never through it).
+LipTrack::Reach LipTrack::reach(std::int64_t frame, double t) const {
+    Reach r;
+    std::size_t lo = 0, hi = shapes_.size(); // every group hears shapes in [lo, hi)
+    while (cursor_.closed < closed_.size() && closed_[cursor_.closed].last < frame)
+        ++cursor_.closed;
+    if (cursor_.closed < closed_.size() && closed_[cursor_.closed].first <= frame) {
+        const ClosedPause& pause = closed_[cursor_.closed];
+        if (frame == pause.first)
+            hi = pause.shape + 1;
+        else if (frame == pause.last)
+            lo = pause.shape;
+        else {
+            r.closed = true;
+            return r;
+        }
+    }
+    r.begin = std::max(cursor_.shape, lo);
+    r.end = r.begin;
+    while (r.end < hi && shapes_[r.end].start - window_ < t)
+        ++r.end;
+    r.open_first = r.begin;
+    r.open_last = r.end; // exclusive bound until a bilabial after the frame is found
+    for (std::size_t j = r.begin; j < r.end; ++j) {
+        const Shape& s = shapes_[j];
+        if (s.phone_class != PhoneClass::bilabial) continue;
+        if (t >= s.end)
+            r.open_first = j;
+        else if (t < s.start) {
+            r.open_last = j + 1;
+            break;
+        }
+    }
+    return r;
+}
+
 void LipTrack::sample(std::int64_t frame, LipFrame& out) const {
     const double t = led_time(frame);
     seek(frame, t);
-    if (in_ranges(closed_, cursor_.closed, frame)) {
+    const Reach r = reach(frame, t);
+    if (r.closed) {
         out.fill(0.0);
         return;
     }
+    constexpr auto opening = static_cast<std::size_t>(LipGroup::opening);
     std::array<double, 7> sum{};
     std::array<double, kLipGroupCount> weight{};
-    for (std::size_t j = cursor_.shape; j < shapes_.size() && shapes_[j].start - window_ < t; ++j) {
+    for (std::size_t j = r.begin; j < r.end; ++j) {
         const Shape& s = shapes_[j];
         double distance = 0;
         int side = 0;
@@ -294,10 +345,11 @@ void LipTrack::sample(std::int64_t frame, LipFrame& out) const {
         if (distance >= window_) continue;
         const auto& params = params_[static_cast<std::size_t>(s.phone_class)];
         std::array<double, kLipGroupCount> d;
-        for (std::size_t g = 0; g < kLipGroupCount; ++g) {
+        for (std::size_t g = 0; g < kLipGroupCount; ++g)
             d[g] = dominance(params[g][side], distance);
+        if (j < r.open_first || j >= r.open_last) d[opening] = 0;
+        for (std::size_t g = 0; g < kLipGroupCount; ++g)
             weight[g] += d[g];
-        }
         for (std::size_t p = 0; p < sum.size(); ++p)
             sum[p] += d[group_of(p)] * s.target[p];
     }
@@ -329,13 +381,13 @@ void LipTrack::sample(std::int64_t frame, LipFrame& out) const {
 VisemeValue LipTrack::viseme(std::int64_t frame) const {
     const double t = led_time(frame);
     seek(frame, t);
-    if (in_ranges(closed_, cursor_.closed, frame)) return {Viseme::sil, Viseme::sil, 63};
+    const Reach r = reach(frame, t);
+    if (r.closed) return {Viseme::sil, Viseme::sil, 63};
 
     // The transition the frame is in: from the last shape whose centre it has reached to the
     // next one. Those two speak alone for their visemes, so that the share between them only
     // moves one way.
-    const std::size_t first = cursor_.shape;
-    std::size_t from = first; // index + 1 of the transition's first shape; 0 when none
+    std::size_t from = cursor_.shape; // index + 1 of the transition's first shape; 0 if none
     while (from < shapes_.size() && shapes_[from].centre <= t)
         ++from;
     const bool has_from = from > 0;
@@ -345,7 +397,7 @@ VisemeValue LipTrack::viseme(std::int64_t frame) const {
 
     std::array<double, kVisemeCount> weight{};
     constexpr auto opening = static_cast<std::size_t>(LipGroup::opening);
-    for (std::size_t j = first; j < shapes_.size() && shapes_[j].start - window_ < t; ++j) {
+    for (std::size_t j = r.open_first; j < r.open_last; ++j) { // the opening's dominance
         const Shape& s = shapes_[j];
         const int v = static_cast<int>(s.viseme);
         if ((v == from_viseme || v == to_viseme) && !(has_from && j == from - 1) && j != to)

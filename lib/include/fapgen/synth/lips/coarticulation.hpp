@@ -253,6 +253,18 @@ private:
         std::int64_t first = 0;
         std::int64_t last = -1;
     };
+    // A pause of at least closed_pause_min_frames frames: its frames, and its shape.
+    struct ClosedPause {
+        std::int64_t first = 0;
+        std::int64_t last = -1;
+        std::size_t shape = 0;
+    };
+    // The shapes a frame hears: [begin, end) for every group, [open_first, open_last] of those
+    // for the opening group; `closed` for the middle frames of a closed pause.
+    struct Reach {
+        std::size_t begin = 0, end = 0, open_first = 0, open_last = 0;
+        bool closed = false;
+    };
     struct Cursor {
         double time = -1e300;    // led time of the last frame asked for, seconds
         std::size_t shape = 0;   // first shape whose reach has not ended before that time
@@ -266,6 +278,7 @@ private:
     };
 
     void seek(std::int64_t frame, double time) const;
+    Reach reach(std::int64_t frame, double time) const;
     bool in_ranges(const std::vector<FrameRange>& ranges, std::size_t& cursor,
                    std::int64_t frame) const;
     double led_time(std::int64_t frame) const;
@@ -282,7 +295,7 @@ private:
     std::array<std::array<std::array<Params, 2>, kLipGroupCount>, kPhoneClassCount> params_{};
     std::vector<Shape> shapes_;
     std::vector<FrameRange> closure_;  // bilabial closure frames, sorted, disjoint
-    std::vector<FrameRange> closed_;   // closed-pause spans, sorted, disjoint
+    std::vector<ClosedPause> closed_;  // sorted, disjoint
     std::vector<std::int64_t> labial_; // labiodental centre frames, sorted
     double closure_top_share_ = 0.2;   // share of a closure's missing travel given to FAP 4
     mutable Cursor cursor_;
