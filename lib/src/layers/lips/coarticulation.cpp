@@ -67,6 +67,12 @@ LipTrack::LipTrack(const Timeline<MouthShape>& shapes, const LipSettings& settin
                 double theta = side == 0 ? d.theta_before : d.theta_after;
                 double floor = std::exp(-theta * reach);
                 params_[c][g][side] = {d.alpha, theta, floor, d.alpha / (1.0 - floor)};
+                Rates& rates = rates_[c][static_cast<std::size_t>(side)];
+                std::size_t slot = 0;
+                while (slot < rates.count && rates.theta[slot] != theta)
+                    ++slot;
+                if (slot == rates.count) rates.theta[rates.count++] = theta;
+                rates.slot[g] = static_cast<std::uint8_t>(slot);
             }
         }
 
@@ -335,7 +341,7 @@ void LipTrack::sample(std::int64_t frame, LipFrame& out) const {
     for (std::size_t j = r.begin; j < r.end; ++j) {
         const Shape& s = shapes_[j];
         double distance = 0;
-        int side = 0;
+        std::size_t side = 0;
         if (t < s.start)
             distance = s.start - t;
         else if (t >= s.end) {
@@ -345,8 +351,22 @@ void LipTrack::sample(std::int64_t frame, LipFrame& out) const {
         if (distance >= window_) continue;
         const auto& params = params_[static_cast<std::size_t>(s.phone_class)];
         std::array<double, kLipGroupCount> d;
-        for (std::size_t g = 0; g < kLipGroupCount; ++g)
-            d[g] = dominance(params[g][side], distance);
+        if (distance <= 0) {
+            for (std::size_t g = 0; g < kLipGroupCount; ++g)
+                d[g] = params[g][side].alpha;
+        } else {
+            // dominance() for every group, each distinct exponential taken once.
+            const Rates& rates = rates_[static_cast<std::size_t>(s.phone_class)][side];
+            const double x =
+                exponential_ ? distance : std::pow(distance, settings_.dominance_exponent);
+            std::array<double, kLipGroupCount> e;
+            for (std::size_t i = 0; i < rates.count; ++i)
+                e[i] = std::exp(-rates.theta[i] * x);
+            for (std::size_t g = 0; g < kLipGroupCount; ++g) {
+                const Params& q = params[g][side];
+                d[g] = std::max(0.0, q.scale * (e[rates.slot[g]] - q.floor));
+            }
+        }
         if (j < r.open_first || j >= r.open_last) d[opening] = 0;
         for (std::size_t g = 0; g < kLipGroupCount; ++g)
             weight[g] += d[g];

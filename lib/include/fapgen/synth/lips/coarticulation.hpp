@@ -293,6 +293,13 @@ private:
     bool exponential_ = true;
     // By phone class, group, side (0 before the shape, 1 after it).
     std::array<std::array<std::array<Params, 2>, kLipGroupCount>, kPhoneClassCount> params_{};
+    // The distinct rates of a class on one side, so that sampling takes each exponential once.
+    struct Rates {
+        std::size_t count = 0;
+        std::array<double, kLipGroupCount> theta{};
+        std::array<std::uint8_t, kLipGroupCount> slot{}; // by group: which of theta
+    };
+    std::array<std::array<Rates, 2>, kPhoneClassCount> rates_{};
     std::vector<Shape> shapes_;
     std::vector<FrameRange> closure_;  // bilabial closure frames, sorted, disjoint
     std::vector<ClosedPause> closed_;  // sorted, disjoint
