@@ -8,6 +8,7 @@
 #include <cstring>
 #include <gtest/gtest.h>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace {
@@ -68,9 +69,14 @@ Timeline<MouthShape> timeline(const std::vector<Seg>& segs) {
 bool frame_in(std::int64_t k, int fps, Ticks from, Ticks to) {
     return k * kTicksPerSecond >= from * fps && k * kTicksPerSecond < to * fps;
 }
-Ticks frame_period(int fps) {
-    return kTicksPerSecond / fps;
-} // exact for the rates used here
+// Whether frame k's time lies within [from, to) or at most one frame before `from`.
+bool frame_near(std::int64_t k, int fps, Ticks from, Ticks to) {
+    return (k + 1) * kTicksPerSecond >= from * fps && k * kTicksPerSecond < to * fps;
+}
+// n frame periods, to the tick below.
+Ticks frames(int n, int fps) {
+    return n * kTicksPerSecond / fps;
+}
 
 std::size_t at(int fap) {
     return *lip_fap_index(fap);
@@ -108,8 +114,7 @@ void expect_every_bilabial_closes(const Timeline<MouthShape>& shapes, const Samp
         if (shape.value.phone_class != PhoneClass::bilabial) continue;
         bool found = false;
         for (std::size_t k = 0; k < sampled.frames.size() && !found; ++k)
-            found = frame_in(static_cast<std::int64_t>(k), fps, shape.start() - frame_period(fps),
-                             shape.end()) &&
+            found = frame_near(static_cast<std::int64_t>(k), fps, shape.start(), shape.end()) &&
                     closed(sampled.frames[k], margin);
         EXPECT_TRUE(found) << what << ": bilabial at [" << shape.start() << ", " << shape.end()
                            << ") ticks, " << fps << " fps";
@@ -157,6 +162,8 @@ std::vector<Seg> fast_speech(std::uint64_t seed, int syllables) {
     out.push_back(pause(300));
     return out;
 }
+
+static_assert(std::is_aggregate_v<LipSettings>);
 
 TEST(LipSettings, DefaultsAreValidAndComparable) {
     LipSettings a;
@@ -281,7 +288,7 @@ TEST(LipTrack, BilabialAfterAGapClosesForTwoFrames) {
         const Ticks gap = ms(350), end = ms(420);
         int n = 0;
         for (std::size_t k = 0; k < out.frames.size(); ++k)
-            if (frame_in(static_cast<std::int64_t>(k), fps, gap - frame_period(fps), end) &&
+            if (frame_near(static_cast<std::int64_t>(k), fps, gap, end) &&
                 closed(out.frames[k], settings.closure_margin))
                 ++n;
         EXPECT_GE(n, 2) << fps;
@@ -309,8 +316,7 @@ TEST(LipTrack, ClosureSurvivesRoundingToWholeUnits) {
         bool found = false;
         for (std::size_t k = 0; k < out.frames.size() && !found; ++k) {
             const LipFrame& v = out.frames[k];
-            found = frame_in(static_cast<std::int64_t>(k), 25, shape.start() - frame_period(25),
-                             shape.end()) &&
+            found = frame_near(static_cast<std::int64_t>(k), 25, shape.start(), shape.end()) &&
                     static_cast<double>(std::lround(v[at(4)]) + std::lround(v[at(5)])) >=
                         static_cast<double>(std::lround(v[at(3)])) + settings.closure_margin;
         }
@@ -329,7 +335,7 @@ TEST(LipTrack, LabiodentalsBringTheLowerLipToTheTeeth) {
             for (int fps : {25, 60}) {
                 Sampled out = sample_all(shapes, settings, fps);
                 // Centre of the f less the lead of one frame, to the nearest frame.
-                const Ticks centre = ms(350 + d / 2) - frame_period(fps);
+                const Ticks centre = ms(350 + d / 2) - frames(1, fps);
                 const std::int64_t k = FrameClock{fps}.nearest(centre);
                 EXPECT_LE(out.frames[static_cast<std::size_t>(k)][at(16)],
                           settings.labiodental_push_b_max)
@@ -349,7 +355,7 @@ TEST(LipTrack, LongOpenVowelReachesTheWidestJaw) {
     auto shapes = timeline({pause(200), t(60), aa(300), t(60), pause(200)});
     for (int fps : {25, 60}) {
         Sampled out = sample_all(shapes, settings, fps);
-        const Ticks middle = ms(260 + 150) - frame_period(fps);
+        const Ticks middle = ms(260 + 150) - frames(1, fps);
         const std::size_t k = static_cast<std::size_t>(FrameClock{fps}.nearest(middle));
         EXPECT_GE(out.frames[k][at(3)], 0.97 * widest) << fps;
         double top = 0;
@@ -383,9 +389,8 @@ std::vector<std::size_t> led_frames(const Timed<MouthShape>& shape, int fps, std
 TEST(LipTrack, LongPausesAreClosedInTheMiddle) {
     const LipSettings settings;
     for (int fps : {25, 60}) {
-        const Ticks period = frame_period(fps);
         // Pauses of exactly 3 frames, of 5 frames and of 400 ms.
-        for (Ticks length : {3 * period, 5 * period, ms(400)}) {
+        for (Ticks length : {frames(3, fps), frames(5, fps), ms(400)}) {
             auto shapes = timeline({pause(200),
                                     aa(200),
                                     {Viseme::sil, PhoneClass::pause, length},
@@ -409,8 +414,7 @@ TEST(LipTrack, LongPausesAreClosedInTheMiddle) {
 TEST(LipTrack, AClosedPauseSeparatesWhatComesBeforeFromWhatFollows) {
     const LipSettings settings;
     for (int fps : {25, 60}) {
-        const Ticks period = frame_period(fps);
-        const Seg gap{Viseme::sil, PhoneClass::pause, 3 * period};
+        const Seg gap{Viseme::sil, PhoneClass::pause, frames(3, fps)};
         auto base = timeline({pause(200), aa(200), gap, ii(200), pause(200)});
         auto other_before = timeline({pause(200), uu(200), gap, ii(200), pause(200)});
         auto other_after = timeline({pause(200), aa(200), gap, uu(200), pause(200)});
@@ -434,8 +438,7 @@ TEST(LipTrack, AClosedPauseSeparatesWhatComesBeforeFromWhatFollows) {
 TEST(LipTrack, ShortPausesKeepTheBlend) {
     const LipSettings settings;
     for (int fps : {25, 60}) {
-        const Ticks period = frame_period(fps);
-        for (Ticks length : {period, 2 * period}) {
+        for (Ticks length : {frames(1, fps), frames(2, fps)}) {
             auto shapes = timeline({pause(200),
                                     aa(200),
                                     {Viseme::sil, PhoneClass::pause, length},
@@ -633,8 +636,7 @@ TEST(LipTrack, VisemesShowTheDominantShape) {
         // Where the FAP track closes for the p, FAP 1 shows p b m alone.
         bool shown = false;
         for (std::size_t k = 0; k < out.frames.size(); ++k)
-            if (frame_in(static_cast<std::int64_t>(k), fps, shapes[1].start() - frame_period(fps),
-                         shapes[1].end()) &&
+            if (frame_near(static_cast<std::int64_t>(k), fps, shapes[1].start(), shapes[1].end()) &&
                 closed(out.frames[k], settings.closure_margin))
                 shown =
                     shown || (out.visemes[k].select1 == Viseme::pbm && out.visemes[k].blend == 63);

@@ -174,14 +174,9 @@ void LipTrack::find_rule_frames(const Timeline<MouthShape>& shapes) {
             continue;
         }
         if (shape.value.phone_class == PhoneClass::labiodental) {
+            // Midpoints come in order, so these frames do too.
             std::int64_t k = std::max<std::int64_t>(0, nearest_led_frame(audio.midpoint()));
-            if (labial_.empty() || labial_.back() < k)
-                labial_.push_back(k);
-            else if (labial_.back() != k) {
-                labial_.push_back(k);
-                std::sort(labial_.begin(), labial_.end());
-                labial_.erase(std::unique(labial_.begin(), labial_.end()), labial_.end());
-            }
+            if (labial_.empty() || labial_.back() != k) labial_.push_back(k);
             continue;
         }
         if (shape.value.phone_class != PhoneClass::bilabial) continue;

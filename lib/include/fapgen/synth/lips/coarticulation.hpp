@@ -140,7 +140,7 @@ using ClassDominance = std::array<Dominance, kLipGroupCount>; // by LipGroup
 // Cohen-Massaro practice: bilabials and labiodentals strongly dominant and short-reaching on
 // opening (they always close), vowels moderate (1, 12/s), tongue consonants weak on the lips
 // (they borrow the vowel's shape), h nearly transparent. Rounded vowels and w reach 6/s ahead on
-// width and protrusion: their pull is still 0.4 of full strength 150 ms ahead, the time over
+// width and protrusion: their pull is still 0.3 of full strength 150 ms ahead, the time over
 // which anticipatory rounding is published (Rhubarb caps vowel anticipation at 200 ms).
 inline constexpr std::array<ClassDominance, kPhoneClassCount> kDefaultDominance{{
     // pause: weaker than the vowels so that a pause under 3 frames keeps most of the blend
