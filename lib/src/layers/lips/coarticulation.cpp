@@ -63,11 +63,11 @@ LipTrack::LipTrack(const Timeline<MouthShape>& shapes, const LipSettings& settin
     for (std::size_t c = 0; c < kPhoneClassCount; ++c)
         for (std::size_t g = 0; g < kLipGroupCount; ++g) {
             const Dominance& d = settings.dominance[c][g];
-            for (int side = 0; side < 2; ++side) {
+            for (std::size_t side = 0; side < 2; ++side) {
                 double theta = side == 0 ? d.theta_before : d.theta_after;
                 double floor = std::exp(-theta * reach);
                 params_[c][g][side] = {d.alpha, theta, floor, d.alpha / (1.0 - floor)};
-                Rates& rates = rates_[c][static_cast<std::size_t>(side)];
+                Rates& rates = rates_[c][side];
                 std::size_t slot = 0;
                 while (slot < rates.count && rates.theta[slot] != theta)
                     ++slot;
@@ -418,7 +418,7 @@ VisemeValue LipTrack::viseme(std::int64_t frame) const {
         if ((v == from_viseme || v == to_viseme) && !(has_from && j == from - 1) && j != to)
             continue;
         double distance = 0;
-        int side = 0;
+        std::size_t side = 0;
         if (t < s.start)
             distance = s.start - t;
         else if (t >= s.end) {
