@@ -146,6 +146,9 @@ INSTANTIATE_TEST_SUITE_P(
                 "{\"AudioOffset\": 0, \"Duration\": 3000000, \"Text\": \"taai3\"}\n"
                 "{\"AudioOffset\": 2000000, \"Duration\": 3000000, \"Text\": \"ping4\"}\n",
                 "2:56: error: ", "overlapping"},
+        BadFile{"azure_last_viseme", "azure",
+                "{\"AudioOffset\": 0, \"VisemeId\": 0}\n{\"AudioOffset\": 500, \"VisemeId\": 21}\n",
+                "2:34: error: ", "expected a later viseme event to tell where viseme 21 ends"},
         BadFile{"azure_empty", "azure", "\n",
                 "1:1: error: ", "expected viseme or word boundary events, found none"},
         // the original system's list: milliseconds

@@ -164,6 +164,13 @@ Timing read_azure(std::istream& in, const std::string& file_name, const TimingOp
             add_segment(timing, v.offset, visemes[i + 1].offset,
                         v.viseme == 0 ? "sil" : std::to_string(v.viseme), source, v.line, v.column);
         }
+        if (const Event& last = visemes.back(); last.viseme != 0)
+            throw source.error(last.line, last.column, std::to_string(last.viseme).size(),
+                               "truncated",
+                               fmt::format("expected a later viseme event to tell where viseme "
+                                           "{} ends (the SDK ends on viseme 0), found the end of "
+                                           "the file",
+                                           last.viseme));
         if (timing.segments.empty())
             throw source.error_at_end(
                 "empty-timing",
