@@ -8,7 +8,9 @@
 #include <cmath>
 #include <fstream>
 #include <gtest/gtest.h>
+#include <map>
 #include <numeric>
+#include <set>
 #include <sstream>
 
 namespace fapgen::synth::lips {
@@ -233,6 +235,119 @@ TEST(Inventory, SilencesArePauses) {
                 EXPECT_EQ(m->phone_class, PhoneClass::pause) << info.key << " '" << s << "'";
                 EXPECT_EQ(m->steps[0].viseme, Viseme::sil);
             }
+}
+
+// ---- docs/phone-sets.md lists what the tables do ---------------------------------------------
+
+// Cells of a Markdown table row, "\|" unescaped.
+std::vector<std::string> cells(const std::string& row) {
+    std::vector<std::string> out;
+    std::string cell;
+    for (std::size_t i = 1; i < row.size(); ++i) {
+        if (row[i] == '\\' && i + 1 < row.size() && row[i + 1] == '|') {
+            cell += '|';
+            ++i;
+        } else if (row[i] == '|') {
+            out.push_back(cell.substr(cell.find_first_not_of(' ')));
+            out.back().erase(out.back().find_last_not_of(' ') + 1);
+            cell.clear();
+        } else {
+            cell += row[i];
+        }
+    }
+    return out;
+}
+
+// "`b` `p`", "`` n` ``" -> labels.
+std::vector<std::string> code_spans(const std::string& cell) {
+    std::vector<std::string> out;
+    for (std::size_t i = 0; i < cell.size();) {
+        if (cell.compare(i, 3, "`` ") == 0) {
+            std::size_t end = cell.find(" ``", i + 3);
+            out.push_back(cell.substr(i + 3, end - i - 3));
+            i = end + 3;
+        } else if (cell[i] == '`') {
+            std::size_t end = cell.find('`', i + 1);
+            out.push_back(cell.substr(i + 1, end - i - 1));
+            i = end + 1;
+        } else {
+            ++i;
+        }
+    }
+    return out;
+}
+
+void expect_row(PhoneSet set, const std::string& phone, const std::string& steps_cell,
+                const std::string& class_cell, double share_tolerance) {
+    std::optional<PhoneMouth> m = phone_mouth(set, phone);
+    ASSERT_TRUE(m) << phone;
+    std::vector<std::string> items;
+    for (std::size_t pos = 0;;) {
+        std::size_t arrow = steps_cell.find(" → ", pos);
+        items.push_back(steps_cell.substr(pos, arrow == std::string::npos ? arrow : arrow - pos));
+        if (arrow == std::string::npos) break;
+        pos = arrow + std::string(" → ").size();
+    }
+    ASSERT_EQ(items.size(), m->steps.size()) << phone << ": " << steps_cell;
+    for (std::size_t k = 0; k < items.size(); ++k) {
+        std::istringstream in(items[k]);
+        std::string viseme;
+        in >> viseme;
+        EXPECT_EQ(find_viseme(viseme), m->steps[k].viseme) << phone << ": " << steps_cell;
+        double share = 100, amplitude = 1;
+        for (std::string w; in >> w;) {
+            if (w == "%") continue;
+            if (w.rfind("×", 0) == 0)
+                amplitude = std::stod(w.substr(std::string("×").size()));
+            else
+                share = std::stod(w);
+        }
+        EXPECT_NEAR(m->steps[k].share * 100, share, share_tolerance) << phone << ": " << steps_cell;
+        EXPECT_DOUBLE_EQ(m->steps[k].amplitude, amplitude) << phone << ": " << steps_cell;
+    }
+    std::string cls = class_cell.substr(0, class_cell.find(','));
+    EXPECT_EQ(find_phone_class(cls), m->phone_class) << phone;
+    EXPECT_EQ(class_cell.find("transparent") != std::string::npos, m->transparent) << phone;
+    EXPECT_EQ(class_cell.find("unreleased") != std::string::npos, m->unreleased) << phone;
+}
+
+TEST(Docs, PhoneSetTablesListWhatEachPhoneDoes) {
+    std::ifstream in(std::string(FAPGEN_DOCS) + "/phone-sets.md");
+    ASSERT_TRUE(in);
+    std::optional<PhoneSet> set;
+    std::vector<PhoneSet> finals = {PhoneSet::jyutping, PhoneSet::pinyin};
+    std::size_t finals_seen = 0, rows = 0;
+    std::vector<PhoneSet> documented;
+    std::map<PhoneSet, std::set<std::string>> listed;
+    bool in_tables = false;
+    for (std::string line; std::getline(in, line);) {
+        if (line == "## The tables") in_tables = true;
+        if (!in_tables) continue;
+        if (line.rfind("### ", 0) == 0) {
+            set.reset();
+            std::size_t tick = line.rfind('`', line.size() - 2);
+            if (tick != std::string::npos && line.back() == '`')
+                set = find_phone_set(line.substr(tick + 1, line.size() - tick - 2));
+            if (set) documented.push_back(*set);
+            continue;
+        }
+        if (line.rfind("| final |", 0) == 0) set = finals[finals_seen++];
+        if (!set || line.rfind("| `", 0) != 0) continue;
+        std::vector<std::string> c = cells(line);
+        ASSERT_EQ(c.size(), 3u) << line;
+        for (const std::string& phone : code_spans(c[0])) {
+            expect_row(*set, phone, c[1], c[2], finals_seen > 0 ? 0.06 : 0.6);
+            listed[*set].insert(phone);
+            ++rows;
+        }
+    }
+    EXPECT_EQ(documented.size(), kPhoneSetCount);
+    EXPECT_EQ(finals_seen, 2u);
+    EXPECT_GT(rows, 300u);
+    // every phone of every inventory is in the docs
+    for (PhoneSet s : documented)
+        for (const std::string& phone : phone_inventory(s))
+            EXPECT_TRUE(listed[s].contains(phone)) << phone_set_info(s).key << " '" << phone << "'";
 }
 
 // ---- what the tables say about particular phones ----------------------------------------------
