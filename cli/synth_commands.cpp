@@ -182,9 +182,10 @@ std::optional<Language> parse_language(std::string_view command, const std::stri
 
 // Reads and times the whole utterance: every input error is raised here, before any output.
 Utterance read_utterance(const UtteranceOptions& o, Language language,
-                         const ModelSettings& settings) {
+                         const ModelSettings& settings, int fps) {
     std::optional<InputFile> timing_input, pw_input;
     UtteranceInput input;
+    input.fps = fps;
     input.language = language;
     input.reading_notes = o.verbose;
     input.timing_options.tier = o.tier;
@@ -289,7 +290,7 @@ int run_synth_command(const std::vector<std::string>& args) {
     }
     try {
         ModelSettings settings = load_settings(uo.model_path);
-        Utterance utterance = read_utterance(uo, *language, settings);
+        Utterance utterance = read_utterance(uo, *language, settings, fps);
         SynthesisOptions options;
         options.fps = fps;
         options.seed = seed.value_or(settings.seed);
@@ -307,7 +308,12 @@ int run_synth_command(const std::vector<std::string>& args) {
         header.frame_rate = fps;
         header.frame_count = face.frame_count();
         fap::OutputFile output(out_path);
-        fap::Writer writer(output.stream(), header);
+        // Visemes (and expressions) stay in the stream, in the layout of the players that show
+        // them (docs/lips.md, "Visemes").
+        fap::WriteOptions write_options;
+        write_options.keep_high_level =
+            face.channels().writes(fap::kVisemeFap) || face.channels().writes(fap::kExpressionFap);
+        fap::Writer writer(output.stream(), header, write_options);
         face.render([&](const fap::Frame& f) { writer.write(f); });
         writer.finish();
         output.commit();
@@ -497,7 +503,7 @@ int run_analyze_command(const std::vector<std::string>& args) {
             if (frame->mask.test(fap::kHeadPitchFap))
                 head_pitch[k] = frame->value(fap::kHeadPitchFap);
         }
-        Utterance utterance = read_utterance(uo, *language, settings);
+        Utterance utterance = read_utterance(uo, *language, settings, static_cast<int>(rate));
         FrameClock clock{static_cast<int>(rate)};
         StreamAnalysis analysis =
             analyze_head(utterance.words, head_pitch, clock, settings, *language);

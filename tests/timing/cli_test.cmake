@@ -1,8 +1,10 @@
 # CLI tests of the timing formats: cmake -DFAPGEN=... -DCASE=... -DDATA=... -DEXAMPLES=...
 # -DWORK=... -P cli_test.cmake
 #
-#   same-<file>      `fapgen synth` on data/<file> writes the same bytes as on the example's
-#                    Audacity labels (vp-speech.txt for formats that end with the last syllable)
+#   same-<file>      `fapgen synth --lips none` on data/<file> writes the same bytes as on the
+#                    example's Audacity labels (vp-speech.txt for formats that end with the last
+#                    syllable): the same times. Phone-level formats give the lips more detail
+#                    than syllables do; tests/lips compare where their lips close.
 #   list-without-pw  the syllable list alone (no --pw) gives the same stream as with the .pw
 #   detect-note      the detected format is named on stderr
 #   error-<name>     a bad timing: exit status 1 and `FILE:LINE:COL: error: ` on stderr
@@ -18,11 +20,11 @@ function(synth out_dir)
 endfunction()
 
 function(expect_same_stream reference)
-  synth(${WORK}/expected --pw ${PW} --timing ${reference})
+  synth(${WORK}/expected --pw ${PW} --timing ${reference} --lips none)
   if(NOT rc EQUAL 0)
     message(FATAL_ERROR "reference run failed (${rc}): ${err}")
   endif()
-  synth(${WORK}/actual ${ARGN})
+  synth(${WORK}/actual ${ARGN} --lips none)
   if(NOT rc EQUAL 0)
     message(FATAL_ERROR "run failed (${rc}): ${err}")
   endif()

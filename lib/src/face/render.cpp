@@ -51,6 +51,15 @@ const LayerTrack* Face::track(std::string_view layer_key) const {
     return nullptr;
 }
 
+ChannelSet Face::channels() const {
+    ChannelSet all;
+    for (const auto& [layer, track] : tracks_) {
+        all.shared |= track->channels().shared;
+        all.owned |= track->channels().owned;
+    }
+    return all;
+}
+
 void Face::render(const FrameSink& sink) {
     FaceFrame face;
     fap::Frame frame;

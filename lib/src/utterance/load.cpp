@@ -61,8 +61,7 @@ Utterance load_utterance(const UtteranceInput& input, const ModelSettings& setti
     if (timing && clock->every_syllable_has_phones()) {
         u.phones = clock->take_phones();
     } else {
-        u.phone_origin.format = "romanisation";
-        phones_from_romanisation(u);
+        phones_from_romanisation(u, settings.syllable_split, FrameClock{input.fps});
     }
     return u;
 }

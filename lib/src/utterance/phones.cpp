@@ -1,10 +1,25 @@
-// Phones for syllables whose timing has none: each syllable split into its romanisation's parts.
+// Phones for syllables whose timing has none: each syllable split into its romanisation's
+// initial and the parts of its final, timed by the class-based rule of the lip settings.
+#include "fapgen/synth/lips/phone_sets.hpp"
 #include "fapgen/synth/utterance.hpp"
 
 namespace fapgen::synth {
 
-void phones_from_romanisation(Utterance& utterance) {
-    utterance.phones = {};
+void phones_from_romanisation(Utterance& utterance, const lips::SyllableSplitSettings& settings,
+                              FrameClock clock) {
+    Timeline<Phone> phones;
+    std::size_t syllable = 0;
+    for (const TimedWord& w : utterance.words)
+        for (std::size_t i = 0; i < w.syllables.size(); ++i, ++syllable) {
+            const Syllable& s = w.word.syllables[i];
+            SourceLocation where{w.word.where.file, w.word.where.line, s.column};
+            for (Timed<std::string>& part : lips::split_syllable_phones(
+                     s.text, utterance.language, w.syllables[i], clock, settings))
+                if (!part.time.empty())
+                    phones.push_back(part.time, Phone{std::move(part.value), where, syllable});
+        }
+    utterance.phones = std::move(phones);
+    utterance.phone_origin.format = "romanisation";
 }
 
 } // namespace fapgen::synth

@@ -3,6 +3,8 @@
 // what it does.
 #pragma once
 
+#include "fapgen/synth/lips/coarticulation.hpp"
+#include "fapgen/synth/lips/syllable_split.hpp"
 #include "fapgen/synth/timing.hpp"
 
 #include <array>
@@ -101,6 +103,10 @@ struct ModelSettings {
     // stays on its peak frame after rounding to integer AU.
     double blend_peak_margin = 0.001;
     std::uint64_t seed = 1;
+    // The lip layer: targets, coarticulation and hard rules (docs/lips.md), and how syllables
+    // are split into parts when the timing has no phones (docs/phone-sets.md).
+    lips::LipSettings lips;
+    lips::SyllableSplitSettings syllable_split;
 
     bool operator==(const ModelSettings&) const = default;
     const std::string& falling_tones(Language language) const {

@@ -43,6 +43,8 @@ public:
     FrameClock clock() const { return clock_; }
     // The track of a layer, or nullptr when that layer is not in the face.
     const LayerTrack* track(std::string_view layer_key) const;
+    // Every channel some layer of the face writes.
+    ChannelSet channels() const;
     // Sends every frame, in order, to `sink`. Renders once.
     void render(const FrameSink& sink);
 

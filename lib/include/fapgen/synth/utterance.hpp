@@ -100,6 +100,9 @@ struct UtteranceInput {
     TimingOptions timing_options;
     Language language = Language::yue;
     bool reading_notes = false; // note which reading was chosen for characters with several
+    // The frame rate the utterance is for: phones split from syllables last at least a frame
+    // where they must (a bilabial's closure).
+    int fps = 25;
 };
 
 // The longest speech an utterance may carry: a billion frames (the .fap limit) at 1000 fps. It
@@ -113,7 +116,9 @@ Utterance load_utterance(const UtteranceInput& input, const ModelSettings& setti
                          const DiagnosticSink& notes = {});
 
 // The phones of timed words that carry none, from their syllables' romanisation: each
-// syllable's initial and final parts (see docs/phone-sets.md). Replaces `utterance.phones`.
-void phones_from_romanisation(Utterance& utterance);
+// syllable's initial and the parts of its final, timed by `settings` (docs/phone-sets.md,
+// "Splitting syllables"; p b m last at least a frame of `clock`). Replaces `utterance.phones`.
+void phones_from_romanisation(Utterance& utterance, const lips::SyllableSplitSettings& settings,
+                              FrameClock clock);
 
 } // namespace fapgen::synth
