@@ -85,11 +85,10 @@ TEST(Statistics, AnalyzeRecoversPeaksAndAverages) {
     for (const ExpressivityGroup& g : a.groups) {
         Expressivity e = expressivity_at(settings, g.pleasure, g.arousal);
         double mean_amp = (e.amp_min + e.amp_max) / 2;
-        // Blending lifts the valleys between nods (docs/model.md): the measured average sits
-        // above Avg by at most a quarter of the mean Amp, and never below Avg - Amp/8.
+        // Blending keeps the measured average position at Avg (docs/model.md, "Blending"):
+        // within 0.0015 face heights over the group.
         double offset = g.average_mean - e.avg;
-        EXPECT_LT(offset, 0.25 * mean_amp) << g.pleasure << "," << g.arousal;
-        EXPECT_GT(offset, -0.125 * mean_amp) << g.pleasure << "," << g.arousal;
+        EXPECT_LE(std::abs(offset), 0.0015) << g.pleasure << "," << g.arousal;
         // Peak-to-peak amplitude: at most 2·Amp, at least Amp.
         EXPECT_LE(g.amplitude_mean, 2 * mean_amp + 0.001);
         EXPECT_GE(g.amplitude_mean, mean_amp);

@@ -55,9 +55,12 @@ double KnotCurve::at_frame(std::int64_t frame) {
         ++cursor_;
     const Knot& a = knots_[cursor_];
     if (now < a.time * fps || cursor_ + 1 == knots_.size()) return a.value;
-    const Knot& b = knots_[cursor_ + 1];
+    return half_cosine_arc(a, knots_[cursor_ + 1], frame, fps);
+}
+
+double half_cosine_arc(const Knot& a, const Knot& b, std::int64_t frame, std::int64_t fps) {
     if (b.time <= a.time) return b.value;
-    // Exact integers up to one division: no drift however long the stream.
+    const std::int64_t now = frame * kTicksPerSecond;
     double s =
         static_cast<double>(now - a.time * fps) / static_cast<double>((b.time - a.time) * fps);
     return a.value + (b.value - a.value) * (1 - std::cos(std::numbers::pi * s)) / 2;

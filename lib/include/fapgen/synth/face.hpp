@@ -84,6 +84,10 @@ struct Knot {
     bool operator==(const Knot&) const = default;
 };
 
+// The half-cosine arc from knot a to knot b at frame `frame` of a `fps` clock (b's value when b
+// is not after a); exact integers up to one division, so no drift however long the stream.
+double half_cosine_arc(const Knot& a, const Knot& b, std::int64_t frame, std::int64_t fps);
+
 class KnotCurve {
 public:
     KnotCurve(FrameClock clock, std::vector<Knot> knots);

@@ -19,6 +19,7 @@
 #include <optional>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace fapgen::synth {
@@ -79,13 +80,15 @@ private:
 
 // Joins the nods into one track without jumps. Within a PW the track is Eq. 1 itself: its
 // peak and its trough, half a period apart, joined by half-cosine arcs (exact sine halves).
-// Between the last extreme of one PW and the first of the next, the track passes through one
-// junction value at the boundary (held through a pause): the mean of the two sines' boundary
-// values, clamped so that no arc is steeper than the steeper PW's slope and so that the
-// junction stays below both peaks; a trough next to a junction is lifted when the slope needs
-// it, the next PW's peak moves later within its syllable when that is needed, and as a last
-// resort the steepest slope of all PWs so far (never above the stream's bound) is allowed
-// (docs/model.md, "Blending").
+// Between the last extreme of one PW and the first of the next, the track passes through a
+// junction value at the boundary: one value, or across a pause one at each end of it joined by
+// an arc through the pause. Each is chosen so that the mean of the PW's frames (the average
+// position `fapgen analyze` measures) is the PW's Avg while the next PW can still reach its
+// own, within bounds that keep every arc no steeper than the steeper PW's slope and the
+// junction between both troughs and below both peaks; a trough next to a junction is lifted
+// when the slope needs it, the next PW's peak may move within its syllable when that brings
+// the means nearer Avg or is needed for the slope, and as a last resort the steepest slope of
+// all PWs so far (never above the stream's bound) is allowed (docs/model.md, "Blending").
 class TrackBlender {
 public:
     using KnotSink = std::function<void(const Knot&)>;
@@ -107,12 +110,30 @@ public:
     struct Shape {
         Nod nod;
         std::array<Extreme, 2> extremes; // peak and trough, in time order
+        double entry = 0;                // the junction value at the PW's start
     };
 
 private:
     Shape shape_of(const Nod& nod) const;
     // The junction between a's last extreme and b's first; either may be absent (stream ends).
     double junction(Shape* a, Shape* b);
+    // Across a pause between a and b: a's exit and b's entry values, when they can differ.
+    std::optional<std::pair<double, double>> across_pause(Shape& a, Shape& b);
+    // A junction value and its cost: the sum of the squared offsets from Avg of a's mean and
+    // of the best mean b can still reach.
+    struct Choice {
+        double value = 0, cost = 0;
+    };
+    // Whether s's peak frame alone shows its lowest position, after rounding to whole AU.
+    bool stands_out(const Shape& s, double entry, double k) const;
+    // Tries b's peak on other frames of its syllable; keeps the cheapest (evaluate gives the
+    // junction a candidate would get, none when it has no admissible one).
+    void move_peak(Shape& b, double k, Choice& best,
+                   const std::function<std::optional<Choice>(const Shape&)>& evaluate) const;
+    // The junction value in [lo, hi] that keeps the mean of a's frames at its Avg while b can
+    // still reach its own (the value nearest `target` when only b is present).
+    Choice unbiased_junction(const Shape* a, const Shape* b, double lo, double hi, double k,
+                             double target) const;
     void warn(std::string message) const;
     const ModelSettings& settings_;
     FrameClock clock_;
