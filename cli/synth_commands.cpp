@@ -8,6 +8,7 @@
 #include "fapgen/synth/model.hpp"
 #include "fapgen/synth/pipeline.hpp"
 #include "fapgen/synth/readings.hpp"
+#include "fapgen/synth/settings.hpp"
 #include "fapgen/synth/timing.hpp"
 #include "fapgen/synth/timing_input.hpp"
 #include "input.hpp"
@@ -19,8 +20,6 @@
 #include <filesystem>
 #include <fmt/format.h>
 #include <iostream>
-#include <iterator>
-#include <sstream>
 
 namespace fapgen::cli {
 namespace {
@@ -69,107 +68,17 @@ struct UtteranceOptions {
             "the first interval tier)")("lang", po::value(&lang)->default_value("yue"),
                                         language_help().c_str())(
             "model", po::value(&model_path),
-            "model settings file (INI, as `fapgen model` prints them)")(
+            "model settings file (TOML, as `fapgen model` prints it)")(
             "verbose,v", po::bool_switch(&verbose),
             "also say which reading was used for characters that have several");
     }
 };
 
-// Finds where a model-file key is set, for messages: its line and the column of its value.
-struct KeyPlace {
-    std::size_t line = 0, column = 1;
-    std::string text;
-};
-
-KeyPlace find_key_line(const std::string& content, std::string_view key) {
-    std::istringstream in(content);
-    std::string line, section;
-    std::size_t number = 0;
-    while (std::getline(in, line)) {
-        ++number;
-        if (!line.empty() && line.back() == '\r') line.pop_back();
-        std::size_t first = line.find_first_not_of(" \t");
-        if (first == std::string::npos || line[first] == '#') continue;
-        if (line[first] == '[') {
-            std::size_t close = line.find(']', first);
-            section =
-                line.substr(first + 1, close == std::string::npos ? close : close - first - 1);
-            continue;
-        }
-        std::size_t eq = line.find('=');
-        if (eq == std::string::npos) continue;
-        std::string name = line.substr(first, eq - first);
-        while (!name.empty() && (name.back() == ' ' || name.back() == '\t'))
-            name.pop_back();
-        std::string full = section.empty() ? name : section + "." + name;
-        if (full == key) {
-            std::size_t value = line.find_first_not_of(" \t", eq + 1);
-            return {number, value == std::string::npos ? eq + 2 : value + 1, line};
-        }
-    }
-    return {};
-}
-
-// The first line a config-file parser cannot read: not blank, comment, section or key = value.
-KeyPlace find_bad_line(const std::string& content) {
-    std::istringstream in(content);
-    std::string line;
-    std::size_t number = 0;
-    while (std::getline(in, line)) {
-        ++number;
-        if (!line.empty() && line.back() == '\r') line.pop_back();
-        std::size_t first = line.find_first_not_of(" \t");
-        if (first == std::string::npos || line[first] == '#' || line[first] == '[') continue;
-        if (line.find('=') == std::string::npos) return {number, first + 1, line};
-    }
-    return {1, 1, ""};
-}
-
 // Reads --model FILE over the defaults; throws fapgen::Error with the file, line and column.
 ModelSettings load_settings(const std::string& path) {
-    ModelSettings settings;
-    if (path.empty()) return settings;
+    if (path.empty()) return ModelSettings{};
     InputFile input(path);
-    std::string content((std::istreambuf_iterator<char>(input.stream())),
-                        std::istreambuf_iterator<char>());
-    const std::string& file = input.display_name();
-    auto error_at_key = [&](std::string_view key, std::string code, std::string message) {
-        KeyPlace place = find_key_line(content, key);
-        if (place.line == 0) place = {1, 1, ""};
-        return error_at({file, place.line, place.column}, place.text, 1, std::move(code),
-                        std::move(message));
-    };
-    po::options_description description;
-    for (const SettingInfo& s : setting_table())
-        description.add_options()(s.key().c_str(), po::value<std::string>());
-    po::parsed_options parsed(&description);
-    try {
-        std::istringstream in(content);
-        parsed = po::parse_config_file(in, description, false);
-    } catch (const po::unknown_option& e) {
-        KeyPlace place = find_key_line(content, e.get_option_name());
-        if (place.line == 0) place = {1, 1, ""};
-        throw error_at({file, place.line, 1}, place.text, 1, "unknown-setting",
-                       fmt::format("expected a setting that `fapgen model` prints, found '{}'",
-                                   e.get_option_name()));
-    } catch (const po::error& e) {
-        KeyPlace place = find_bad_line(content);
-        throw error_at({file, place.line, place.column}, place.text, 1, "model-syntax",
-                       fmt::format("expected 'key = value', a [section] or a # comment, found "
-                                   "a line the INI parser rejects ({})",
-                                   e.what()));
-    }
-    for (const po::option& option : parsed.options) {
-        const SettingInfo* setting = find_setting(option.string_key);
-        if (!setting || option.value.empty()) continue;
-        if (auto problem = setting->set(settings, setting->index, option.value.front()))
-            throw error_at_key(option.string_key, "bad-setting",
-                               fmt::format("{} (setting {})", *problem, option.string_key));
-    }
-    if (auto problem = check_settings(settings))
-        throw error_at_key(problem->key, "bad-setting",
-                           fmt::format("{} (setting {})", problem->message, problem->key));
-    return settings;
+    return read_model_file(input.stream(), input.display_name());
 }
 
 std::optional<Language> parse_language(std::string_view command, const std::string& text) {
@@ -546,12 +455,13 @@ int run_analyze_command(const std::vector<std::string>& args) {
 int run_model_command(const std::vector<std::string>& args) {
     CommandLine cl{
         "model", "fapgen model [--model FILE]",
-        "Prints the head-movement model's settings in the INI form --model reads, "
+        "Prints the head-movement model's settings in the TOML form --model reads, "
         "each with a comment saying where its number comes from (a table of the "
         "paper, or fapgen's decision where it is silent). With --model, prints that file's "
         "settings merged over the defaults."};
     std::string model_path;
-    cl.options.add_options()("model", po::value(&model_path), "settings file to merge");
+    cl.options.add_options()("model", po::value(&model_path),
+                             "settings file to merge (TOML, as `fapgen model` prints it)");
     po::variables_map vm;
     if (auto exit = parse_command_line(cl, args, vm)) return *exit;
     try {

@@ -9,6 +9,9 @@ target_include_directories(synth PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE
                                         $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(synth PUBLIC cxx_std_20)
 target_link_libraries(synth PUBLIC fapgen::fap)
+# The model file is TOML (lib/src/settings/model_file.cpp); Debian's toml++ is a shared library.
+find_package(tomlplusplus 3.3 REQUIRED)
+target_link_libraries(synth PRIVATE tomlplusplus::tomlplusplus)
 fapgen_target_defaults(synth)
 include(readings/readings.cmake) # Unihan readings table, generated at build time
 fapgen_add_readings(synth)

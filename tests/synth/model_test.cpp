@@ -38,49 +38,6 @@ TEST(Model, InterpolatesBetweenTheMeasuredPoints) {
     }
 }
 
-TEST(Model, EverySettingRoundTripsThroughItsText) {
-    ModelSettings defaults;
-    ModelSettings copy;
-    copy.points[2].amp_max = 1;
-    copy.seed = 99;
-    copy.stress_lexicon = {};
-    copy.nominal_syllable = 1;
-    for (const SettingInfo& s : setting_table()) {
-        std::string text = s.get(defaults, s.index);
-        EXPECT_EQ(s.set(copy, s.index, text), std::nullopt) << s.key() << " = " << text;
-        EXPECT_EQ(s.get(copy, s.index), text) << s.key();
-        EXPECT_FALSE(s.source.empty()) << s.key();
-    }
-    EXPECT_EQ(copy, defaults);
-}
-
-TEST(Model, FileListsEveryKeyWithItsSource) {
-    std::string file = format_model_file(ModelSettings{});
-    for (const SettingInfo& s : setting_table()) {
-        EXPECT_NE(file.find("[" + s.section + "]"), std::string::npos) << s.section;
-        EXPECT_NE(file.find(s.name + " = " + s.get(ModelSettings{}, s.index)), std::string::npos)
-            << s.key();
-    }
-    EXPECT_NE(file.find("nominal_syllable = 0.2"), std::string::npos);
-    EXPECT_NE(file.find("lexicon = 最 極 极 很 非常"), std::string::npos);
-}
-
-TEST(Model, BadValuesSayWhatWasExpected) {
-    ModelSettings s;
-    auto bad = find_setting("point1.amp_min")->set(s, find_setting("point1.amp_min")->index, "x");
-    ASSERT_TRUE(bad);
-    EXPECT_NE(bad->find("expected a decimal number, found 'x'"), std::string::npos);
-    EXPECT_TRUE(find_setting("tones.yue_falling")->set(s, 0, "7"));
-    EXPECT_FALSE(find_setting("tones.yue_falling")->set(s, 0, "4 2"));
-    EXPECT_EQ(s.falling_tones_yue, "42");
-    ModelSettings swapped;
-    swapped.points[1].amp_min = 0.2;
-    auto problem = check_settings(swapped);
-    ASSERT_TRUE(problem);
-    EXPECT_EQ(problem->key, "point2.amp_max");
-    EXPECT_EQ(check_settings(ModelSettings{}), std::nullopt);
-}
-
 TEST(Model, TablesDriveEnums) {
     EXPECT_EQ(find_head_mode("random"), HeadMode::random);
     EXPECT_EQ(find_head_mode("sine"), std::nullopt);

@@ -112,30 +112,6 @@ struct ModelSettings {
 // weighted between them (see docs/model.md).
 Expressivity expressivity_at(const ModelSettings& settings, double pleasure, double arousal);
 
-// One setting of the model file: `fapgen model` prints the table, `--model` reads it.
-struct SettingInfo {
-    std::string section; // INI section, e.g. "point1"
-    std::string name;    // key within it, e.g. "amp_min"
-    std::string source;  // where the default comes from, printed as a comment
-    std::string (*get)(const ModelSettings&, std::size_t index);
-    // Returns an "expected ..., found ..." message on a bad value.
-    std::optional<std::string> (*set)(ModelSettings&, std::size_t index, std::string_view value);
-    std::size_t index = 0; // which point, for the per-point settings
-    std::string key() const { return section + "." + name; }
-};
-
-const std::vector<SettingInfo>& setting_table();
-const SettingInfo* find_setting(std::string_view key);
-
-// The defaults (or any settings) in the INI form `--model` reads, one commented line each.
-std::string format_model_file(const ModelSettings& settings);
-
-// Checks relations between settings (ranges ordered, gain positive, ...). Returns the first
-// problem as "expected ..., found ..." with the key it concerns.
-struct SettingProblem {
-    std::string key;
-    std::string message;
-};
-std::optional<SettingProblem> check_settings(const ModelSettings& settings);
+// The settings as a model file (`fapgen model`, `--model FILE`): fapgen/synth/settings.hpp.
 
 } // namespace fapgen::synth
