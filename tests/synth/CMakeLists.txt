@@ -3,6 +3,7 @@ add_executable(synth_tests
   audacity_test.cpp
   model_test.cpp
   pipeline_test.cpp
+  settings_test.cpp
   statistics_test.cpp)
 target_link_libraries(synth_tests PRIVATE fapgen::synth GTest::gtest_main)
 fapgen_target_defaults(synth_tests)

@@ -4,6 +4,7 @@
 #include "setting_rows.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <fapgen/fap/diagnostic.hpp>
 #include <fmt/format.h>
 #include <map>
@@ -280,11 +281,11 @@ private:
             context = description.substr(kPrefix.size(), colon - kPrefix.size());
             detail = description.substr(colon + 2);
         }
-        return error(
-            where, "model-syntax",
-            context.empty()
-                ? fmt::format("expected TOML, found a syntax error: {}", detail)
-                : fmt::format("expected TOML, found a syntax error in a {}: {}", context, detail));
+        return error(where, "model-syntax",
+                     context.empty()
+                         ? fmt::format("expected TOML, found a syntax error: {}", detail)
+                         : fmt::format("expected TOML, found a syntax error in the {}: {}", context,
+                                       detail));
     }
 
     // toml++ stops at the second definition of a key or table; the first is found by reading
@@ -297,6 +298,7 @@ private:
                              : description.substr(open + 1, close - open - 1));
         bool header = description.find("table header") != std::string_view::npos;
         std::string_view line = line_text(where.line);
+        std::string dotted_key;
         if (header) {
             std::size_t first = line.find_first_not_of("[ \t");
             std::size_t last = line.find(']');
@@ -306,6 +308,13 @@ private:
                 inside = inside.substr(0, inside.find_last_not_of(" \t") + 1);
                 where = {where.line, first + 1, std::max<std::size_t>(inside.size(), 1)};
             }
+        } else if (name.empty()) {
+            // A dotted key that adds to a table another [header] defined: at the key.
+            std::string_view rest = line.substr(std::min(where.column - 1, line.size()));
+            std::string_view key = rest.substr(0, rest.find('='));
+            key = key.substr(0, key.find_last_not_of(" \t") + 1);
+            where.span = std::max<std::size_t>(key.size(), 1);
+            dotted_key = key;
         } else {
             where = key_before_value(where);
         }
@@ -320,7 +329,16 @@ private:
         try {
             toml::table before = toml::parse(std::string_view(prefix));
             std::string path = header ? "" : probe_path(before, kProbe).value_or("");
-            std::string full = join_key(path, name);
+            // The table a dotted key extends: the longest of its prefixes that is a table.
+            for (std::size_t dot = dotted_key.find('.'); dot != std::string::npos;
+                 dot = dotted_key.find('.', dot + 1)) {
+                std::string table = join_key(path, dotted_key.substr(0, dot));
+                table.erase(std::remove_if(table.begin(), table.end(),
+                                           [](char c) { return c == ' ' || c == '\t'; }),
+                            table.end());
+                if (before.at_path(table).is_table()) name = table;
+            }
+            std::string full = dotted_key.empty() ? join_key(path, name) : name;
             if (const toml::node* node = before.at_path(full).node()) {
                 first_line = node->source().begin.line;
                 first_is_table = node->is_table();
@@ -334,7 +352,11 @@ private:
         std::string first =
             first_line ? fmt::format(" (first at line {})", *first_line) : std::string();
         std::string message;
-        if (header && first_is_table)
+        if (!dotted_key.empty())
+            message = fmt::format("expected each table once, found [{}] extended again, by the "
+                                  "dotted key '{}'{}: put the key under [{}]",
+                                  name, dotted_key, first, name);
+        else if (header && first_is_table)
             message = fmt::format("expected each table once, found [{}] again{}", name, first);
         else if (header)
             message =
@@ -381,6 +403,36 @@ private:
         return {value.line, i + 1, std::max<std::size_t>(end - i, 1)};
     }
 
+    // A dotted key (`head.point1.amp_min = ...`) is reported from its first part: toml++ places
+    // each part of it on its own.
+    Place whole_key(Place part) const {
+        std::string_view line = line_text(part.line);
+        std::size_t start = std::min(part.column - 1, line.size());
+        std::size_t end = std::min(start + part.span, line.size());
+        auto blank = [&](std::size_t i) { return line[i] == ' ' || line[i] == '\t'; };
+        for (;;) {
+            std::size_t i = start;
+            while (i > 0 && blank(i - 1))
+                --i;
+            if (i == 0 || line[i - 1] != '.') break;
+            --i;
+            while (i > 0 && blank(i - 1))
+                --i;
+            if (i == 0) break;
+            if (char q = line[i - 1]; q == '"' || q == '\'') {
+                std::size_t open = i >= 2 ? line.rfind(q, i - 2) : std::string_view::npos;
+                if (open == std::string_view::npos) break;
+                i = open;
+            } else {
+                while (i > 0 && (std::isalnum(static_cast<unsigned char>(line[i - 1])) ||
+                                 line[i - 1] == '_' || line[i - 1] == '-'))
+                    --i;
+            }
+            start = i;
+        }
+        return {part.line, start + 1, std::max<std::size_t>(end - start, 1)};
+    }
+
     // ---- the settings
 
     // A file that parses as TOML but has fapgen 0.1's sections (possible when its values are
@@ -405,7 +457,7 @@ private:
                 walk(*sub, full, settings);
             } else if (row) {
                 if (auto value = convert(*row, node)) {
-                    if (store(*row, node, *value, settings)) set_keys_[full] = key_place;
+                    if (store(*row, node, *value, settings)) set_keys_[full] = whole_key(key_place);
                 }
             } else if (is_setting_table(full)) {
                 add(place_of(node.source()), "setting-type",
@@ -419,7 +471,7 @@ private:
                                                          fmt::join(all_tables(), "], ["))));
             } else {
                 auto suggestion = nearest(full, all_keys());
-                add(key_place, "unknown-setting",
+                add(whole_key(key_place), "unknown-setting",
                     fmt::format("expected a setting that `fapgen model` prints, found '{}'{}", full,
                                 suggestion ? fmt::format("; did you mean '{}'?", *suggestion)
                                            : std::string()));
