@@ -112,6 +112,28 @@ TEST(Settings, ChangedSettingsRoundTrip) {
               std::string::npos);
 }
 
+TEST(Settings, DottedKeysAndInlineTablesReadAsTables) {
+    ModelSettings s = read_model_text("annotation = { stress_lexicon = [\"好\"] }\n"
+                                      "[head]\n"
+                                      "point3 = { avg = 0.25, pleasure = 0.75 }\n"
+                                      "blend.peak_margin = 0.002\n"
+                                      "point2.amp_max = 0.09\n",
+                                      "m.toml");
+    ModelSettings expected;
+    expected.stress_lexicon = {"好"};
+    expected.points[2].avg = 0.25;
+    expected.points[2].pleasure = 0.75;
+    expected.blend_peak_margin = 0.002;
+    expected.points[1].amp_max = 0.09;
+    EXPECT_EQ(s, expected);
+    s = read_model_text("head.point2.amp_max = 0.09\n[rng]\nseed = 4\n", "m.toml");
+    EXPECT_EQ(s.points[1].amp_max, 0.09);
+    EXPECT_EQ(s.seed, 4u);
+    // TOML: a table made by a dotted key cannot be given a [header] later.
+    expect_problem("head.point2.amp_max = 0.09\n[head]\n", "duplicate-setting", 2, 2,
+                   "found [head] again (first at line 1)");
+}
+
 TEST(Settings, EveryPrintedValueReadsBackAlone) {
     for (const ModelSettings& settings : {ModelSettings{}, changed_settings()}) {
         std::string file = format_model_file(settings);
@@ -257,6 +279,9 @@ TEST(Settings, UnknownTablesAndKeysAtTheKey) {
     expect_problem("[head]\ngain = 3\n", "unknown-setting", 2, 1,
                    "did you mean 'head.gain_au_per_face_height'?");
     expect_problem("[rng]\nseed = 1\n\n[timing]\n  \"最\" = 1\n", "unknown-setting", 5, 3);
+    // No far-fetched suggestion.
+    Diagnostic far = problem_of("[head.point1]\nk0 = 1\n");
+    EXPECT_EQ(far.message.find("did you mean"), std::string::npos) << render(far);
 }
 
 TEST(Settings, WrongTypesAtTheValue) {
@@ -366,6 +391,23 @@ TEST(Settings, OldIniFileGetsOneMessage) {
     EXPECT_EQ(read_model_text("[timing]\nnominal_syllable = 0.3\n[rng]\nseed = 8\n", "m.toml")
                   .nominal_syllable,
               3 * kTicksPerSecond / 10);
+}
+
+TEST(Settings, KeysNestedBeyondTheBoundRefused) {
+    std::string parts = "a";
+    for (int i = 0; i < 40; ++i)
+        parts += ".a";
+    // "[a" then ".a" pairs: the 33rd dot is at byte 2 + 2 * 32 + 1.
+    expect_problem("[" + parts + "]\n", "model-too-deep", 1, 67, "at most 33 dotted parts");
+    expect_problem("# x\n" + parts + " = 1\n", "model-too-deep", 2, 66);
+    expect_problem("x = { " + parts + " = 1 }\n", "model-too-deep", 1, 72);
+    // Dots in strings and numbers are not keys.
+    std::string dots(200, '.');
+    EXPECT_EQ(read_model_text("[annotation]\nstress_lexicon = [\"" + dots + "\", '" + dots +
+                                  "']\n[head]\ninterpolation_power = 1.5 # " + dots + "\n",
+                              "m.toml")
+                  .stress_lexicon,
+              (std::vector<std::string>{dots, dots}));
 }
 
 TEST(Settings, OversizedFileRefusedWithItsName) {

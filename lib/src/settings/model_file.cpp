@@ -7,6 +7,7 @@
 #include <cctype>
 #include <fapgen/fap/diagnostic.hpp>
 #include <fmt/format.h>
+#include <functional>
 #include <map>
 #include <toml++/toml.h>
 
@@ -56,9 +57,12 @@ struct Place {
     }
 };
 
+// A problem found while walking the file; the first in the file is reported. Its message is
+// made only then, since a suggestion costs a search of every key.
 struct Problem {
     Place where;
-    std::string code, message;
+    std::string code;
+    std::function<std::string()> message;
 };
 
 std::string_view type_name(toml::node_type type) {
@@ -111,9 +115,10 @@ std::optional<std::string> nearest(std::string_view name, const std::vector<std:
         std::size_t d = edit_distance(name, c);
         if (!best || d < best_distance) best = &c, best_distance = d;
     }
-    if (best && best_distance <= std::max<std::size_t>(2, name.size() / 3)) return *best;
-    // A name that is part of a key: "gain" for head.gain_au_per_face_height.
+    // Near enough: a slip of two characters, or of a third of the last part's.
     std::string_view last = name.substr(name.rfind('.') + 1);
+    if (best && best_distance <= std::max<std::size_t>(2, last.size() / 3)) return *best;
+    // A name that is part of a key: "gain" for head.gain_au_per_face_height.
     if (last.size() >= 3)
         for (const std::string& c : all)
             if (c.substr(c.rfind('.') + 1).find(last) != std::string::npos) return c;
@@ -139,6 +144,68 @@ std::optional<std::size_t> first_invalid_utf8(std::string_view s) {
         if (length == 4 && ((lead == 0xF0 && b(i + 1) < 0x90) || (lead == 0xF4 && b(i + 1) > 0x8F)))
             return i;
         i += length;
+    }
+    return std::nullopt;
+}
+
+// The deepest key a model file may have: its tables are a few levels deep, and a key of tens
+// of thousands of parts would exhaust the stack of the TOML reader.
+constexpr std::size_t kMaxKeyDots = 32;
+
+// The byte offset of the dot that makes a key (a [header], a dotted key, an inline table's
+// key) deeper than kMaxKeyDots, if any. A small scanner of TOML's keys, strings and comments.
+std::optional<std::size_t> too_deep_key(std::string_view s) {
+    enum class Mode { key, header, value, rest_of_line };
+    Mode mode = Mode::key;
+    std::vector<char> open; // '[' and '{' of the value being read
+    std::size_t dots = 0;
+    bool line_start = true;
+    for (std::size_t i = 0; i < s.size(); ++i) {
+        char c = s[i];
+        if (c == '"' || c == '\'') { // a string: skip it (keys may be quoted too)
+            bool triple = s.substr(i, 3) == std::string(3, c);
+            std::string_view close = triple ? s.substr(i, 3) : s.substr(i, 1);
+            std::size_t j = i + close.size();
+            while (j < s.size() && s.substr(j, close.size()) != close) {
+                if (!triple && s[j] == '\n') break;
+                j += c == '"' && s[j] == '\\' ? 2 : 1;
+            }
+            i = std::min(s.size(), j + close.size()) - 1;
+            line_start = false;
+            continue;
+        }
+        if (c == '#') {
+            while (i + 1 < s.size() && s[i + 1] != '\n')
+                ++i;
+            continue;
+        }
+        if (c == '\n') {
+            if (open.empty()) mode = Mode::key, dots = 0, line_start = true;
+            continue;
+        }
+        if (c == ' ' || c == '\t' || c == '\r') continue;
+        bool first = line_start;
+        line_start = false;
+        switch (mode) {
+        case Mode::key:
+            if (c == '[' && first && open.empty()) mode = Mode::header;
+            if (c == '.' && ++dots > kMaxKeyDots) return i;
+            if (c == '=') mode = Mode::value, dots = 0;
+            if (c == '}' && !open.empty()) open.pop_back(), mode = Mode::value; // `{}`
+            break;
+        case Mode::header:
+            if (c == '.' && ++dots > kMaxKeyDots) return i;
+            if (c == ']') mode = Mode::rest_of_line;
+            break;
+        case Mode::value:
+            if (c == '[') open.push_back('[');
+            if (c == '{') open.push_back('{'), mode = Mode::key, dots = 0;
+            if ((c == ']' || c == '}') && !open.empty()) open.pop_back();
+            if (c == ',' && !open.empty() && open.back() == '{') mode = Mode::key, dots = 0;
+            break;
+        case Mode::rest_of_line:
+            break;
+        }
     }
     return std::nullopt;
 }
@@ -174,6 +241,13 @@ public:
     }
 
     ModelSettings read(const ModelSettings& base) {
+        if (auto dot = too_deep_key(text_)) {
+            Place where = place_at(*dot);
+            throw error(where, "model-too-deep",
+                        fmt::format("expected a key of at most {} dotted parts, found a deeper "
+                                    "one (the model file's tables are a few levels deep)",
+                                    kMaxKeyDots + 1));
+        }
         toml::table document;
         try {
             document = toml::parse(text_, std::string_view(file_));
@@ -190,7 +264,7 @@ public:
             const Problem& first = *std::min_element(
                 problems_.begin(), problems_.end(),
                 [](const Problem& a, const Problem& b) { return a.where < b.where; });
-            throw error(first.where, first.code, first.message);
+            throw error(first.where, first.code, first.message());
         }
         if (auto problem = check_settings(settings)) throw conflict(*problem);
         return settings;
@@ -210,6 +284,12 @@ private:
         std::string_view out = text_.substr(start, end - start);
         if (!out.empty() && out.back() == '\r') out.remove_suffix(1);
         return out;
+    }
+
+    Place place_at(std::size_t offset) const {
+        auto after = std::upper_bound(line_starts_.begin(), line_starts_.end(), offset);
+        std::size_t line = static_cast<std::size_t>(after - line_starts_.begin());
+        return {line, offset - line_starts_[line - 1] + 1, 1};
     }
 
     // toml++ counts columns in code points; diagnostics count bytes.
@@ -251,6 +331,9 @@ private:
     }
 
     void add(Place where, std::string code, std::string message) {
+        problems_.push_back({where, std::move(code), [m = std::move(message)] { return m; }});
+    }
+    void add(Place where, std::string code, std::function<std::string()> message) {
         problems_.push_back({where, std::move(code), std::move(message)});
     }
 
@@ -264,9 +347,7 @@ private:
             // toml++ stops before the bad sequence; the caret goes on its first byte.
             std::string found = "a byte sequence that is not UTF-8";
             if (auto offset = first_invalid_utf8(text_)) {
-                auto line = std::upper_bound(line_starts_.begin(), line_starts_.end(), *offset);
-                where.line = static_cast<std::size_t>(line - line_starts_.begin());
-                where.column = *offset - line_starts_[where.line - 1] + 1;
+                where = place_at(*offset);
                 found = fmt::format("a byte (0x{:02X}) that is not part of a valid UTF-8 sequence",
                                     static_cast<unsigned char>(text_[*offset]));
             }
@@ -463,18 +544,22 @@ private:
                 add(place_of(node.source()), "setting-type",
                     fmt::format("expected the table [{}], found {}", full, written(node)));
             } else if (node.is_table()) {
-                auto suggestion = nearest(full, all_tables());
-                add(key_place, "unknown-setting",
-                    fmt::format("expected a table of the model file, found [{}]; {}", full,
-                                suggestion ? fmt::format("did you mean [{}]?", *suggestion)
-                                           : fmt::format("the tables are [{}]",
-                                                         fmt::join(all_tables(), "], ["))));
+                add(key_place, "unknown-setting", std::function<std::string()>([full] {
+                        auto suggestion = nearest(full, all_tables());
+                        return fmt::format(
+                            "expected a table of the model file, found [{}]; {}", full,
+                            suggestion ? fmt::format("did you mean [{}]?", *suggestion)
+                                       : fmt::format("the tables are [{}]",
+                                                     fmt::join(all_tables(), "], [")));
+                    }));
             } else {
-                auto suggestion = nearest(full, all_keys());
-                add(whole_key(key_place), "unknown-setting",
-                    fmt::format("expected a setting that `fapgen model` prints, found '{}'{}", full,
-                                suggestion ? fmt::format("; did you mean '{}'?", *suggestion)
-                                           : std::string()));
+                add(whole_key(key_place), "unknown-setting", std::function<std::string()>([full] {
+                        auto suggestion = nearest(full, all_keys());
+                        return fmt::format(
+                            "expected a setting that `fapgen model` prints, found '{}'{}", full,
+                            suggestion ? fmt::format("; did you mean '{}'?", *suggestion)
+                                       : std::string());
+                    }));
             }
         }
     }

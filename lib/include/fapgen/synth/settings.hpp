@@ -94,6 +94,7 @@ inline constexpr std::size_t kMaxModelFileBytes = 1 << 20;
 // given). Throws fapgen::Error at the file's line and column, with codes:
 //   model-too-large   more than kMaxModelFileBytes (no line)
 //   model-read        the stream could not be read (no line)
+//   model-too-deep    a key of more than 33 dotted parts (at its 33rd dot)
 //   model-encoding    not UTF-8
 //   model-syntax      not TOML
 //   model-old-format  the INI file of fapgen 0.1 (at its first line that differs)
