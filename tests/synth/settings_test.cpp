@@ -2,6 +2,7 @@
 // reported (code, line and byte column).
 #include "fapgen/fap/diagnostic.hpp"
 #include "fapgen/synth/settings.hpp"
+#include "mutation.hpp"
 
 #include <gtest/gtest.h>
 #include <set>
@@ -427,6 +428,72 @@ TEST(Settings, OversizedFileRefusedWithItsName) {
     // Exactly the limit is read: one long comment.
     std::istringstream limit(std::string(kMaxModelFileBytes, '#'));
     EXPECT_EQ(read_model_file(limit, "limit.toml"), ModelSettings{});
+}
+
+// Mutated model files: each either reads (and then round-trips) or is one located error.
+TEST(Settings, MutatedFilesReadOrFailAtAPlaceInTheFile) {
+    const std::set<std::string> codes{"model-syntax",    "model-encoding",    "model-old-format",
+                                      "model-too-deep",  "duplicate-setting", "unknown-setting",
+                                      "setting-type",    "setting-range",     "bad-setting",
+                                      "setting-conflict"};
+    test::MutationTokens tokens{{"[",
+                                 "]",
+                                 "[[",
+                                 "=",
+                                 "\"",
+                                 "'",
+                                 ".",
+                                 "#",
+                                 "\n",
+                                 "\r\n",
+                                 "{",
+                                 "}",
+                                 ",",
+                                 "最",
+                                 "\xff",
+                                 "\xe6\x9c",
+                                 "[head]",
+                                 "[point1]",
+                                 "[head.point1]",
+                                 "amp_min = 0.2\n",
+                                 "x.y = 1\n",
+                                 "\"\"\"",
+                                 "\t",
+                                 " = 1\n"},
+                                {"-1", "0", "-0", "1.0", "16", "2000", "1e308",
+                                 "99999999999999999999", "nan", "inf", "0.5", "0x10"}};
+    std::mt19937_64 rng(20261216);
+    std::size_t read = 0, failed = 0;
+    for (const ModelSettings& settings : {ModelSettings{}, changed_settings()}) {
+        const std::string file = format_model_file(settings);
+        for (int i = 0; i < 1500; ++i) {
+            std::string text = test::mutate(file, rng, tokens);
+            try {
+                ModelSettings s = read_model_text(text, "m.toml");
+                EXPECT_EQ(check_settings(s), std::nullopt) << text;
+                EXPECT_EQ(read_model_text(format_model_file(s), "m.toml"), s) << text;
+                ++read;
+            } catch (const Error& e) {
+                const Diagnostic& d = e.diagnostic();
+                ++failed;
+                EXPECT_TRUE(codes.contains(d.code)) << render(d);
+                EXPECT_TRUE(d.message.starts_with("expected ")) << render(d);
+                std::vector<std::string> lines = test::split_lines(text);
+                ASSERT_GE(d.where.line, 1u) << render(d);
+                ASSERT_LE(d.where.line, lines.size() + 1) << render(d);
+                std::string line = d.where.line <= lines.size() ? lines[d.where.line - 1] : "";
+                while (!line.empty() && (line.back() == '\n' || line.back() == '\r'))
+                    line.pop_back();
+                if (d.where.line == 1 && line.starts_with("\xEF\xBB\xBF")) line.erase(0, 3);
+                EXPECT_EQ(d.source_line, line) << render(d);
+                EXPECT_GE(d.where.column, 1u) << render(d);
+                EXPECT_LE(d.where.column, line.size() + 1) << render(d);
+            }
+        }
+    }
+    // Both outcomes are exercised.
+    EXPECT_GT(read, 100u);
+    EXPECT_GT(failed, 100u);
 }
 
 } // namespace

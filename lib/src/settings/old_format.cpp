@@ -63,8 +63,8 @@ std::string old_format_message(std::string_view section, std::string_view key) {
     std::string found = key.empty() ? fmt::format("the INI section [{}]", section)
                                     : fmt::format("the INI setting {}.{}", section, key);
     return fmt::format("expected a TOML model file, found {} of fapgen 0.1: the model file is "
-                       "TOML now, as `fapgen model` prints it (strings in quotes, lists as "
-                       "[\"最\", \"極\"]); {}",
+                       "TOML now, and `fapgen model` prints the new form to copy the values "
+                       "into (strings in quotes, lists as [\"最\", \"極\"]); {}",
                        found, renamed.empty() ? "run `fapgen model` for the new keys" : renamed);
 }
 
