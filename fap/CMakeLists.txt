@@ -5,6 +5,7 @@ add_library(fap
   src/reader.cpp
   src/stream.cpp
   src/table.cpp
+  src/utf8.cpp
   src/writer.cpp)
 add_library(fapgen::fap ALIAS fap)
 set_target_properties(fap PROPERTIES OUTPUT_NAME fapgen_fap EXPORT_NAME fap
@@ -13,6 +14,13 @@ target_include_directories(fap PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_D
                                       $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(fap PUBLIC cxx_std_20)
 target_link_libraries(fap PUBLIC fmt::fmt)
+# utf8cpp is header-only and used by src/utf8.cpp alone: the installed package does not need it.
+find_package(utf8cpp QUIET)
+if(NOT utf8cpp_FOUND)
+  message(FATAL_ERROR "fapgen: utf8cpp not found; it comes with Debian's 'libutfcpp-dev' "
+                      "(apt-get install libutfcpp-dev).")
+endif()
+target_link_libraries(fap PRIVATE $<BUILD_INTERFACE:utf8cpp>)
 fapgen_target_defaults(fap)
 
 if(FAPGEN_INSTALL)

@@ -1,5 +1,7 @@
 #include "fapgen/fap/reader.hpp"
 
+#include "fapgen/fap/utf8.hpp"
+
 #include <charconv>
 #include <cmath>
 #include <fmt/format.h>
@@ -242,9 +244,9 @@ struct Reader::Impl {
             line.pop_back();
             deviate(Deviation::crlf, line.size() + 1);
         }
-        if (line_number == 1 && line.starts_with("\xEF\xBB\xBF")) {
+        if (line_number == 1 && line.starts_with(utf8::kByteOrderMark)) {
             byte_order_mark = true;
-            deviate(Deviation::byte_order_mark, 1, 3);
+            deviate(Deviation::byte_order_mark, 1, utf8::kByteOrderMark.size());
         }
         return true;
     }
@@ -252,7 +254,7 @@ struct Reader::Impl {
     // The current line without the byte-order mark that may open the file.
     std::string_view content() const {
         std::string_view view(line);
-        if (line_number == 1 && byte_order_mark) view.remove_prefix(3);
+        if (line_number == 1 && byte_order_mark) view.remove_prefix(utf8::kByteOrderMark.size());
         return view;
     }
 

@@ -1,5 +1,6 @@
 #include "fapgen/synth/annotation.hpp"
 
+#include "fapgen/fap/utf8.hpp"
 #include "fapgen/synth/readings.hpp"
 #include "text.hpp"
 
@@ -31,10 +32,10 @@ bool is_romanisation_letter(std::string_view s, std::size_t& i) {
 // Marks the syllables whose characters belong to a word of the stress lexicon; applies only
 // where characters and syllables pair one to one.
 void apply_stress_lexicon(ProsodicWord& word, const std::vector<std::string>& lexicon) {
-    std::vector<std::string_view> characters = text::code_points(word.text);
+    std::vector<std::string_view> characters = fap::utf8::split(word.text);
     if (characters.size() != word.syllables.size()) return;
     for (const std::string& entry : lexicon) {
-        std::vector<std::string_view> needle = text::code_points(entry);
+        std::vector<std::string_view> needle = fap::utf8::split(entry);
         if (needle.empty() || needle.size() > characters.size()) continue;
         for (std::size_t i = 0; i + needle.size() <= characters.size(); ++i) {
             bool match = true;
@@ -134,7 +135,8 @@ struct AnnotationReader::Impl {
         while (text::read_line(in, line)) {
             ++line_number;
             // A byte-order mark (as Windows editors save UTF-8) is not part of the first PW.
-            if (line_number == 1 && line.starts_with("\xEF\xBB\xBF")) line.erase(0, 3);
+            if (line_number == 1 && line.starts_with(fap::utf8::kByteOrderMark))
+                line.erase(0, fap::utf8::kByteOrderMark.size());
             last_line_size = line.size();
             std::string_view content = line;
             if (auto hash = content.find('#'); hash != std::string_view::npos)

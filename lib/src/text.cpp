@@ -72,25 +72,6 @@ std::string format_seconds(Ticks ticks) {
     return out + "." + digits;
 }
 
-std::vector<std::string_view> code_points(std::string_view utf8) {
-    std::vector<std::string_view> points;
-    std::size_t i = 0;
-    while (i < utf8.size()) {
-        auto lead = static_cast<unsigned char>(utf8[i]);
-        std::size_t length = lead < 0x80           ? 1
-                             : (lead >> 5) == 0x6  ? 2
-                             : (lead >> 4) == 0xE  ? 3
-                             : (lead >> 3) == 0x1E ? 4
-                                                   : 1;
-        if (i + length > utf8.size()) length = 1;
-        for (std::size_t k = 1; k < length; ++k)
-            if ((static_cast<unsigned char>(utf8[i + k]) >> 6) != 0x2) length = 1;
-        points.push_back(utf8.substr(i, length));
-        i += length;
-    }
-    return points;
-}
-
 bool read_line(std::istream& in, std::string& line) {
     if (!std::getline(in, line)) return false;
     if (!line.empty() && line.back() == '\r') line.pop_back();

@@ -27,9 +27,6 @@ std::optional<Ticks> parse_seconds(std::string_view s);
 // Ticks as seconds, shortest exact decimal ("0.25", "12").
 std::string format_seconds(Ticks ticks);
 
-// Unicode code points of UTF-8 text, each as its bytes; invalid bytes stand alone.
-std::vector<std::string_view> code_points(std::string_view utf8);
-
 // Reads a line without its LF or CRLF; false at the end of the stream.
 bool read_line(std::istream& in, std::string& line);
 

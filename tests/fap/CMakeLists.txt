@@ -9,6 +9,7 @@ add_executable(fap_tests
   streaming_test.cpp
   support.cpp
   table_test.cpp
+  utf8_test.cpp
   writer_test.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/../../cli/json.cpp)
 target_include_directories(fap_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../../cli)

@@ -1,6 +1,7 @@
 #include "fapgen/synth/readings.hpp"
 
 #include "../text.hpp"
+#include "fapgen/fap/utf8.hpp"
 
 #include <algorithm>
 #include <fmt/format.h>
@@ -55,16 +56,9 @@ std::string code_point_name(char32_t code_point) {
     return fmt::format("U+{:04X}", static_cast<std::uint32_t>(code_point));
 }
 
-namespace {
-
-bool is_continuation(unsigned char byte) {
-    return (byte & 0xC0) == 0x80;
-}
-
-} // namespace
-
 std::vector<DecodedCharacter> decode_utf8(std::string_view text, const SourceLocation& where,
                                           const std::string& source_line) {
+    using fap::utf8::Fault;
     std::vector<DecodedCharacter> characters;
     auto fail = [&](std::size_t offset, std::string message) {
         return error_at({where.file, where.line, where.column + offset}, source_line, 1, "bad-utf8",
@@ -72,42 +66,37 @@ std::vector<DecodedCharacter> decode_utf8(std::string_view text, const SourceLoc
     };
     std::size_t i = 0;
     while (i < text.size()) {
-        auto lead = static_cast<unsigned char>(text[i]);
-        std::size_t length = lead < 0x80             ? 1
-                             : (lead & 0xE0) == 0xC0 ? 2
-                             : (lead & 0xF0) == 0xE0 ? 3
-                             : (lead & 0xF8) == 0xF0 ? 4
-                                                     : 0;
-        if (length == 0)
+        const fap::utf8::Sequence s = fap::utf8::decode_first(text.substr(i));
+        const auto lead = static_cast<unsigned char>(text[i]);
+        switch (s.fault) {
+        case Fault::none:
+            break;
+        case Fault::bad_lead:
             throw fail(
                 i,
                 fmt::format("expected UTF-8 text, found byte 0x{:02X}{}", lead,
-                            is_continuation(lead) ? " (a continuation byte without a lead)" : ""));
-        char32_t value = length == 1 ? lead : lead & (0x7F >> length);
-        for (std::size_t k = 1; k < length; ++k) {
-            if (i + k >= text.size())
-                throw fail(i, fmt::format("expected {} bytes of UTF-8 from byte 0x{:02X}, found "
-                                          "the end of the text",
-                                          length, lead));
-            auto byte = static_cast<unsigned char>(text[i + k]);
-            if (!is_continuation(byte))
-                throw fail(i + k,
-                           fmt::format("expected a UTF-8 continuation byte, found 0x{:02X}", byte));
-            value = (value << 6) | (byte & 0x3F);
-        }
-        static constexpr char32_t kSmallest[] = {0, 0, 0x80, 0x800, 0x10000};
-        if (value < kSmallest[length])
+                            (lead & 0xC0) == 0x80 ? " (a continuation byte without a lead)" : ""));
+        case Fault::truncated:
+            throw fail(i, fmt::format("expected {} bytes of UTF-8 from byte 0x{:02X}, found the "
+                                      "end of the text",
+                                      s.length, lead));
+        case Fault::not_continuation:
+            throw fail(i + s.fault_offset,
+                       fmt::format("expected a UTF-8 continuation byte, found 0x{:02X}",
+                                   static_cast<unsigned char>(text[i + s.fault_offset])));
+        case Fault::overlong:
             throw fail(i, fmt::format("expected the shortest UTF-8 form, found an overlong "
                                       "encoding of {}",
-                                      code_point_name(value)));
-        if (value >= 0xD800 && value <= 0xDFFF)
+                                      code_point_name(s.code_point)));
+        case Fault::surrogate:
             throw fail(i, fmt::format("expected a Unicode scalar value, found the surrogate {}",
-                                      code_point_name(value)));
-        if (value > 0x10FFFF)
+                                      code_point_name(s.code_point)));
+        case Fault::too_large:
             throw fail(i, fmt::format("expected a code point up to U+10FFFF, found U+{:X}",
-                                      static_cast<std::uint32_t>(value)));
-        characters.push_back({value, where.column + i, length});
-        i += length;
+                                      static_cast<std::uint32_t>(s.code_point)));
+        }
+        characters.push_back({s.code_point, where.column + i, s.length});
+        i += s.length;
     }
     return characters;
 }

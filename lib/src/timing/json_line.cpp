@@ -1,5 +1,6 @@
 #include "json_line.hpp"
 
+#include "fapgen/fap/utf8.hpp"
 #include "timing_text.hpp"
 
 #include <fmt/format.h>
@@ -174,7 +175,7 @@ private:
                     if (low < 0xDC00 || low >= 0xE000) fail("a low surrogate after a high one");
                     cp = 0x10000 + ((cp - 0xD800) << 10) + (low - 0xDC00);
                 }
-                timing_text::append_utf8(v.text, cp);
+                fap::utf8::append(v.text, cp);
                 break;
             }
             default:

@@ -1,5 +1,7 @@
 #include "timing_text.hpp"
 
+#include "fapgen/fap/utf8.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -8,57 +10,16 @@
 
 namespace fapgen::synth {
 namespace timing_text {
-namespace {
-
-std::string utf16_to_utf8(std::string_view bytes, bool big_endian) {
-    std::string out;
-    auto unit_at = [&](std::size_t i) {
-        auto hi = static_cast<unsigned char>(bytes[big_endian ? i : i + 1]);
-        auto lo = static_cast<unsigned char>(bytes[big_endian ? i + 1 : i]);
-        return static_cast<std::uint32_t>(hi << 8 | lo);
-    };
-    for (std::size_t i = 0; i + 1 < bytes.size(); i += 2) {
-        std::uint32_t unit = unit_at(i);
-        if (unit >= 0xD800 && unit < 0xDC00 && i + 3 < bytes.size()) {
-            std::uint32_t low = unit_at(i + 2);
-            if (low >= 0xDC00 && low < 0xE000) {
-                append_utf8(out, 0x10000 + ((unit - 0xD800) << 10) + (low - 0xDC00));
-                i += 2;
-                continue;
-            }
-        }
-        append_utf8(out, unit);
-    }
-    return out;
-}
-
-} // namespace
-
-void append_utf8(std::string& out, std::uint32_t cp) {
-    if (cp < 0x80) {
-        out += static_cast<char>(cp);
-    } else if (cp < 0x800) {
-        out += static_cast<char>(0xC0 | (cp >> 6));
-        out += static_cast<char>(0x80 | (cp & 0x3F));
-    } else if (cp < 0x10000) {
-        out += static_cast<char>(0xE0 | (cp >> 12));
-        out += static_cast<char>(0x80 | ((cp >> 6) & 0x3F));
-        out += static_cast<char>(0x80 | (cp & 0x3F));
-    } else {
-        out += static_cast<char>(0xF0 | (cp >> 18));
-        out += static_cast<char>(0x80 | ((cp >> 12) & 0x3F));
-        out += static_cast<char>(0x80 | ((cp >> 6) & 0x3F));
-        out += static_cast<char>(0x80 | (cp & 0x3F));
-    }
-}
-
 std::string read_all_utf8(std::istream& in) {
     std::string bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-    if (bytes.starts_with("\xEF\xBB\xBF")) return bytes.substr(3);
+    if (bytes.starts_with(fap::utf8::kByteOrderMark))
+        return bytes.substr(fap::utf8::kByteOrderMark.size());
     if (bytes.starts_with("\xFF\xFE"))
-        return utf16_to_utf8(std::string_view(bytes).substr(2), false);
+        return fap::utf8::from_utf16(std::string_view(bytes).substr(2),
+                                     fap::utf8::ByteOrder::little_endian);
     if (bytes.starts_with("\xFE\xFF"))
-        return utf16_to_utf8(std::string_view(bytes).substr(2), true);
+        return fap::utf8::from_utf16(std::string_view(bytes).substr(2),
+                                     fap::utf8::ByteOrder::big_endian);
     return bytes;
 }
 

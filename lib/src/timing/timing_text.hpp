@@ -13,9 +13,6 @@
 
 namespace fapgen::synth::timing_text {
 
-// Appends a code point (at most U+10FFFF) encoded as UTF-8.
-void append_utf8(std::string& out, std::uint32_t code_point);
-
 // A whole timing file, as lines without line endings; a UTF-8 byte-order mark is dropped and
 // UTF-16 (as Praat writes TextGrids with non-ASCII text) is converted to UTF-8.
 struct SourceText {
