@@ -1,7 +1,9 @@
 // fapgen validate | info | convert | diff: the commands that rest on the format layer alone.
 #include "command.hpp"
+#include "fapgen/fap/compare.hpp"
 #include "fapgen/fap/output.hpp"
 #include "fapgen/fap/reader.hpp"
+#include "fapgen/fap/statistics.hpp"
 #include "fapgen/fap/writer.hpp"
 #include "input.hpp"
 #include "json.hpp"
@@ -227,19 +229,6 @@ int run_validate_command(const std::vector<std::string>& args) {
 
 // -------------------------------------------------------------------------------------- info
 
-struct ValueStats {
-    std::int64_t frames = 0;
-    double min = 0, max = 0, sum = 0;
-    void add(double v) {
-        if (frames == 0) min = max = v;
-        min = std::min(min, v);
-        max = std::max(max, v);
-        sum += v;
-        ++frames;
-    }
-    double mean() const { return frames > 0 ? sum / static_cast<double>(frames) : 0.0; }
-};
-
 int run_info_command(const std::vector<std::string>& args) {
     CommandLine cl{"info", "fapgen info [options] FILE",
                    "Summarises a .fap stream: header, duration, and for each FAP present the "
@@ -258,24 +247,12 @@ int run_info_command(const std::vector<std::string>& args) {
         return kExitTrouble;
     }
     InputFile input(file);
-    std::array<ValueStats, fap::kFapCount + 1> stats{};
-    std::int64_t present = 0;
+    fap::FapStatistics stats;
     std::optional<fap::Header> header;
     try {
         fap::Reader reader(input.stream(), input.display_name());
         header = reader.header();
-        while (auto frame = reader.next()) {
-            ++present;
-            for (int fap = 1; fap <= fap::kFapCount; ++fap) {
-                if (!frame->mask.test(fap)) continue;
-                if (fap == fap::kVisemeFap)
-                    stats[1].add(frame->viseme.select1);
-                else if (fap == fap::kExpressionFap)
-                    stats[2].add(frame->expression.select1);
-                else
-                    stats[static_cast<std::size_t>(fap)].add(frame->value(fap));
-            }
-        }
+        stats = fap::read_statistics(reader);
     } catch (const Error& e) {
         fmt::print(stderr, "{}\n", e.diagnostic());
         return kExitFailed;
@@ -286,10 +263,10 @@ int run_info_command(const std::vector<std::string>& args) {
         j.begin_object().key("file").value(input.display_name());
         j.key("header");
         write_header_json(j, *header);
-        j.key("frames_present").value(present);
+        j.key("frames_present").value(stats.frames());
         j.key("faps").begin_array();
         for (int fap = 1; fap <= fap::kFapCount; ++fap) {
-            const ValueStats& s = stats[static_cast<std::size_t>(fap)];
+            const fap::ValueStatistics& s = stats.of(fap);
             if (s.frames == 0) continue;
             const fap::FapInfo& info = fap::fap_info(fap);
             j.begin_object().key("fap").value(fap).key("name").value(info.name);
@@ -315,17 +292,15 @@ int run_info_command(const std::vector<std::string>& args) {
     fmt::print("version:     {}\n", header->version);
     fmt::print("name:        {}\n", header->name);
     fmt::print("frame rate:  {} fps\n", header->frame_rate);
-    fmt::print("frames:      {} ({} present in the file)\n", header->frame_count, present);
+    fmt::print("frames:      {} ({} present in the file)\n", header->frame_count, stats.frames());
     fmt::print("duration:    {:.3f} s\n", header->duration_seconds());
-    std::size_t shown = 0;
-    for (const ValueStats& s : stats)
-        shown += s.frames > 0 ? 1 : 0;
+    const std::size_t shown = stats.animated();
     fmt::print("FAPs:        {} animated\n", shown);
     if (shown == 0) return kExitOk;
     fmt::print("\n  {:>3}  {:<22} {:<5} {:>7} {:>10} {:>10} {:>10}   {}\n", "FAP", "name", "unit",
                "frames", "min", "max", "mean", "degrees min / max / mean");
     for (int fap = 1; fap <= fap::kFapCount; ++fap) {
-        const ValueStats& s = stats[static_cast<std::size_t>(fap)];
+        const fap::ValueStatistics& s = stats.of(fap);
         if (s.frames == 0) continue;
         const fap::FapInfo& info = fap::fap_info(fap);
         std::string name(info.name);
@@ -407,11 +382,6 @@ int run_convert_command(const std::vector<std::string>& args) {
 
 // -------------------------------------------------------------------------------------- diff
 
-// Per-FAP tolerances: "5" for every FAP, "48=100,3=5" per FAP (by number or name), or both.
-struct Tolerances {
-    std::array<double, fap::kFapCount + 1> by_fap{};
-};
-
 // A tolerance: a finite, non-negative decimal number.
 std::optional<double> parse_tolerance(std::string_view text) {
     double value = 0;
@@ -423,8 +393,9 @@ std::optional<double> parse_tolerance(std::string_view text) {
     return value;
 }
 
-// A value for every FAP applies first, FAP=VALUE items after it, whatever their order.
-std::optional<Tolerances> parse_tolerances(const std::vector<std::string>& specs) {
+// --tolerance: "5" for every FAP, "48=100,3=5" per FAP (by number or name), or both. A value
+// for every FAP applies first, FAP=VALUE items after it, whatever their order.
+std::optional<fap::Tolerances> parse_tolerances(const std::vector<std::string>& specs) {
     std::optional<double> every;
     std::vector<std::pair<int, double>> per_fap;
     for (const std::string& spec : specs) {
@@ -456,64 +427,10 @@ std::optional<Tolerances> parse_tolerances(const std::vector<std::string>& specs
             per_fap.emplace_back(*fap, *v);
         }
     }
-    Tolerances t;
-    if (every) t.by_fap.fill(*every);
+    fap::Tolerances t = fap::Tolerances::uniform(every.value_or(0.0));
     for (auto [fap, v] : per_fap)
-        t.by_fap[static_cast<std::size_t>(fap)] = v;
+        t.set(fap, v);
     return t;
-}
-
-// Reads a stream frame by frame, giving the frame at any index (empty where the file skips
-// one), for indices that never decrease.
-class FrameCursor {
-public:
-    explicit FrameCursor(fap::Reader& reader) : reader_(reader) { advance(); }
-    const fap::Frame& at(std::int64_t index) {
-        while (pending_ && pending_->index < index)
-            advance();
-        if (pending_ && pending_->index == index) return *pending_;
-        empty_.index = index;
-        return empty_;
-    }
-    void drain() {
-        while (pending_)
-            advance();
-    }
-
-private:
-    void advance() { pending_ = reader_.next(); }
-    fap::Reader& reader_;
-    std::optional<fap::Frame> pending_;
-    fap::Frame empty_;
-};
-
-struct FapDifference {
-    double max = 0;
-    double sum_squares = 0;
-    std::int64_t compared = 0;
-    std::int64_t beyond = 0;
-    std::int64_t first_beyond = -1;
-    std::int64_t mask_only_a = 0, mask_only_b = 0;
-    std::int64_t first_mask = -1;
-    double rms() const {
-        return compared > 0 ? std::sqrt(sum_squares / static_cast<double>(compared)) : 0.0;
-    }
-};
-
-double field_difference(const fap::Frame& a, const fap::Frame& b, int fap) {
-    auto d = [](int x, int y) { return std::abs(static_cast<double>(x) - y); };
-    if (fap == fap::kVisemeFap) {
-        const auto &x = a.viseme, &y = b.viseme;
-        return std::max({d(x.select1, y.select1), d(x.select2, y.select2), d(x.blend, y.blend),
-                         d(x.def, y.def)});
-    }
-    if (fap == fap::kExpressionFap) {
-        const auto &x = a.expression, &y = b.expression;
-        return std::max({d(x.select1, y.select1), d(x.intensity1, y.intensity1),
-                         d(x.select2, y.select2), d(x.intensity2, y.intensity2),
-                         d(x.init_face, y.init_face), d(x.def, y.def)});
-    }
-    return std::abs(a.value(fap) - b.value(fap));
 }
 
 int run_diff_command(const std::vector<std::string>& args) {
@@ -546,98 +463,42 @@ int run_diff_command(const std::vector<std::string>& args) {
     }
     const bool quiet = vm.count("quiet") > 0;
 
-    std::array<FapDifference, fap::kFapCount + 1> faps{};
-    std::optional<fap::Header> ha, hb;
-    std::int64_t compared_frames = 0;
+    std::optional<fap::StreamDifference> diff;
     try {
         InputFile in_a(a_path), in_b(b_path);
         fap::Reader ra(in_a.stream(), in_a.display_name());
         fap::Reader rb(in_b.stream(), in_b.display_name());
-        ha = ra.header();
-        hb = rb.header();
-        FrameCursor ca(ra), cb(rb);
-        const bool same_rate = ha->frame_rate == hb->frame_rate;
-        // Frames of A are the reference positions; with equal rates, also every frame of B.
-        std::int64_t positions =
-            same_rate ? std::max(ha->frame_count, hb->frame_count) : ha->frame_count;
-        const fap::Frame none;
-        for (std::int64_t i = 0; i < positions; ++i) {
-            std::int64_t j = i;
-            if (!same_rate) {
-                // Latest frame of B at or before A's frame time i / fps_a (small epsilon: the
-                // times of both streams are exact multiples of their frame periods).
-                j = static_cast<std::int64_t>(
-                    std::floor(static_cast<double>(i) * hb->frame_rate / ha->frame_rate + 1e-9));
-                if (j >= hb->frame_count) break;
-            }
-            const fap::Frame& fa = i < ha->frame_count ? ca.at(i) : none;
-            const fap::Frame& fb = j < hb->frame_count ? cb.at(j) : none;
-            ++compared_frames;
-            for (int fap = 1; fap <= fap::kFapCount; ++fap) {
-                FapDifference& d = faps[static_cast<std::size_t>(fap)];
-                const bool on_a = fa.mask.test(fap), on_b = fb.mask.test(fap);
-                if (on_a != on_b) {
-                    (on_a ? d.mask_only_a : d.mask_only_b)++;
-                    if (d.first_mask < 0) d.first_mask = i;
-                    continue;
-                }
-                if (!on_a) continue;
-                const double diff = field_difference(fa, fb, fap);
-                d.max = std::max(d.max, diff);
-                d.sum_squares += diff * diff;
-                ++d.compared;
-                if (diff > tolerances->by_fap[static_cast<std::size_t>(fap)]) {
-                    ++d.beyond;
-                    if (d.first_beyond < 0) d.first_beyond = i;
-                }
-            }
-        }
-        ca.drain(); // a malformed tail is trouble even past the compared range
-        cb.drain();
+        diff = fap::compare_streams(ra, rb, *tolerances);
     } catch (const Error& e) {
         if (!quiet) fmt::print(stderr, "{}\n", e.diagnostic());
         return kExitTrouble;
     }
-
-    const bool rate_differs = ha->frame_rate != hb->frame_rate;
-    const bool count_differs = ha->frame_count != hb->frame_count;
-    bool values_differ = false, masks_differ = false;
-    for (const FapDifference& d : faps) {
-        values_differ = values_differ || d.beyond > 0;
-        masks_differ = masks_differ || d.mask_only_a + d.mask_only_b > 0;
-    }
-    const bool equal = !rate_differs && !count_differs && !values_differ && !masks_differ;
+    const fap::Header &ha = diff->a, &hb = diff->b;
+    const bool equal = diff->equal();
     if (quiet) return equal ? kExitOk : kExitFailed;
 
     if (*format == ReportFormat::json) {
         JsonWriter j;
         j.begin_object().key("equal").value(equal);
         j.key("a");
-        write_header_json(j, *ha);
+        write_header_json(j, ha);
         j.key("b");
-        write_header_json(j, *hb);
+        write_header_json(j, hb);
         j.key("header_differences").begin_array();
-        auto header_diff = [&](std::string_view field, const std::string& x, const std::string& y,
-                               bool counts) {
-            if (x == y) return;
-            j.begin_object().key("field").value(field).key("a").value(x).key("b").value(y);
-            j.key("counts").value(counts).end_object();
-        };
-        header_diff("version", ha->version, hb->version, false);
-        header_diff("name", ha->name, hb->name, false);
-        header_diff("frame_rate", fmt::format("{}", ha->frame_rate),
-                    fmt::format("{}", hb->frame_rate), true);
-        header_diff("frame_count", fmt::format("{}", ha->frame_count),
-                    fmt::format("{}", hb->frame_count), true);
+        for (const fap::HeaderDifference& h : diff->header_differences()) {
+            j.begin_object().key("field").value(fap::header_field_key(h.field));
+            j.key("a").value(h.a).key("b").value(h.b);
+            j.key("counts").value(h.counts).end_object();
+        }
         j.end_array();
-        j.key("frames_compared").value(compared_frames);
+        j.key("frames_compared").value(diff->frames_compared);
         j.key("values").begin_array();
         for (int fap = 1; fap <= fap::kFapCount; ++fap) {
-            const FapDifference& d = faps[static_cast<std::size_t>(fap)];
+            const fap::FapDifference& d = diff->of(fap);
             if (d.compared == 0 || d.max == 0) continue;
             j.begin_object().key("fap").value(fap).key("name").value(fap::fap_info(fap).name);
             j.key("max").value(d.max).key("rms").value(d.rms());
-            j.key("tolerance").value(tolerances->by_fap[static_cast<std::size_t>(fap)]);
+            j.key("tolerance").value(diff->tolerances.of(fap));
             j.key("frames_beyond_tolerance").value(d.beyond);
             j.key("first_frame_beyond");
             if (d.first_beyond >= 0)
@@ -648,8 +509,8 @@ int run_diff_command(const std::vector<std::string>& args) {
         }
         j.end_array().key("masks").begin_array();
         for (int fap = 1; fap <= fap::kFapCount; ++fap) {
-            const FapDifference& d = faps[static_cast<std::size_t>(fap)];
-            if (d.mask_only_a + d.mask_only_b == 0) continue;
+            const fap::FapDifference& d = diff->of(fap);
+            if (!d.mask_differs()) continue;
             j.begin_object().key("fap").value(fap).key("name").value(fap::fap_info(fap).name);
             j.key("frames_only_in_a").value(d.mask_only_a);
             j.key("frames_only_in_b").value(d.mask_only_b);
@@ -660,19 +521,27 @@ int run_diff_command(const std::vector<std::string>& args) {
         return equal ? kExitOk : kExitFailed;
     }
 
-    if (ha->version != hb->version)
-        fmt::print("version: {} vs {} (does not count)\n", ha->version, hb->version);
-    if (ha->name != hb->name)
-        fmt::print("name: '{}' vs '{}' (does not count)\n", ha->name, hb->name);
-    if (rate_differs)
-        fmt::print("frame rate: {} vs {} fps (B compared at A's frame times)\n", ha->frame_rate,
-                   hb->frame_rate);
-    if (count_differs) fmt::print("frame count: {} vs {}\n", ha->frame_count, hb->frame_count);
+    for (const fap::HeaderDifference& h : diff->header_differences()) {
+        switch (h.field) {
+        case fap::HeaderField::version:
+            fmt::print("version: {} vs {} (does not count)\n", h.a, h.b);
+            break;
+        case fap::HeaderField::name:
+            fmt::print("name: '{}' vs '{}' (does not count)\n", h.a, h.b);
+            break;
+        case fap::HeaderField::frame_rate:
+            fmt::print("frame rate: {} vs {} fps (B compared at A's frame times)\n", h.a, h.b);
+            break;
+        case fap::HeaderField::frame_count:
+            fmt::print("frame count: {} vs {}\n", h.a, h.b);
+            break;
+        }
+    }
     for (int fap = 1; fap <= fap::kFapCount; ++fap) {
-        const FapDifference& d = faps[static_cast<std::size_t>(fap)];
+        const fap::FapDifference& d = diff->of(fap);
         const fap::FapInfo& info = fap::fap_info(fap);
         if (d.compared > 0 && d.max > 0) {
-            const double tol = tolerances->by_fap[static_cast<std::size_t>(fap)];
+            const double tol = diff->tolerances.of(fap);
             fmt::print("FAP {} {}: max {:g}, RMS {:.4g} {} over {}; ", fap, info.name, d.max,
                        d.rms(), fap::unit_info(info.unit).key, frames(d.compared));
             if (d.beyond > 0)
@@ -681,7 +550,7 @@ int run_diff_command(const std::vector<std::string>& args) {
             else
                 fmt::print("within tolerance {:g}\n", tol);
         }
-        if (d.mask_only_a + d.mask_only_b > 0)
+        if (d.mask_differs())
             fmt::print("mask of FAP {} {}: on only in A in {}, only in B in {}; first at frame "
                        "{}\n",
                        fap, info.name, frames(d.mask_only_a), d.mask_only_b, d.first_mask);

@@ -1,8 +1,10 @@
 add_library(fap
+  src/compare.cpp
   src/diagnostic.cpp
   src/output.cpp
   src/players.cpp
   src/reader.cpp
+  src/statistics.cpp
   src/stream.cpp
   src/table.cpp
   src/utf8.cpp

@@ -1,11 +1,13 @@
 # Unit, corpus and property tests of the FAP format layer (fapgen::fap), plus the CLI's
 # JsonWriter, which has no library target of its own.
 add_executable(fap_tests
+  compare_test.cpp
   corpus_test.cpp
   json_test.cpp
   output_test.cpp
   property_test.cpp
   reader_test.cpp
+  statistics_test.cpp
   streaming_test.cpp
   support.cpp
   table_test.cpp

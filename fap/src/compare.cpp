@@ -1,0 +1,165 @@
+#include "fapgen/fap/compare.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+
+namespace fapgen::fap {
+namespace {
+
+// Reads a stream frame by frame, giving the frame at any index (empty where the file skips
+// one), for indices that never decrease.
+class FrameCursor {
+public:
+    explicit FrameCursor(Reader& reader) : reader_(reader) { advance(); }
+    const Frame& at(std::int64_t index) {
+        while (pending_ && pending_->index < index)
+            advance();
+        if (pending_ && pending_->index == index) return *pending_;
+        empty_.index = index;
+        return empty_;
+    }
+    void drain() {
+        while (pending_)
+            advance();
+    }
+
+private:
+    void advance() { pending_ = reader_.next(); }
+    Reader& reader_;
+    std::optional<Frame> pending_;
+    Frame empty_;
+};
+
+} // namespace
+
+Tolerances Tolerances::uniform(double tolerance) {
+    Tolerances t;
+    t.by_fap.fill(tolerance);
+    return t;
+}
+
+double FapDifference::rms() const {
+    return compared > 0 ? std::sqrt(sum_squares / static_cast<double>(compared)) : 0.0;
+}
+
+std::string_view header_field_key(HeaderField field) {
+    switch (field) {
+    case HeaderField::version:
+        return "version";
+    case HeaderField::name:
+        return "name";
+    case HeaderField::frame_rate:
+        return "frame_rate";
+    case HeaderField::frame_count:
+        return "frame_count";
+    }
+    return "";
+}
+
+bool StreamDifference::values_differ() const {
+    return std::any_of(faps.begin(), faps.end(),
+                       [](const FapDifference& d) { return d.beyond > 0; });
+}
+
+bool StreamDifference::masks_differ() const {
+    return std::any_of(faps.begin(), faps.end(),
+                       [](const FapDifference& d) { return d.mask_differs(); });
+}
+
+bool StreamDifference::equal() const {
+    return !rate_differs() && !count_differs() && !values_differ() && !masks_differ();
+}
+
+std::vector<HeaderDifference> StreamDifference::header_differences() const {
+    std::vector<HeaderDifference> out;
+    auto add = [&](HeaderField field, std::string x, std::string y, bool counts) {
+        if (x != y) out.push_back({field, std::move(x), std::move(y), counts});
+    };
+    add(HeaderField::version, a.version, b.version, false);
+    add(HeaderField::name, a.name, b.name, false);
+    add(HeaderField::frame_rate, fmt::format("{}", a.frame_rate), fmt::format("{}", b.frame_rate),
+        true);
+    add(HeaderField::frame_count, fmt::format("{}", a.frame_count),
+        fmt::format("{}", b.frame_count), true);
+    return out;
+}
+
+double field_difference(const Frame& a, const Frame& b, int fap) {
+    auto d = [](int x, int y) { return std::abs(static_cast<double>(x) - y); };
+    if (fap == kVisemeFap) {
+        const auto &x = a.viseme, &y = b.viseme;
+        return std::max({d(x.select1, y.select1), d(x.select2, y.select2), d(x.blend, y.blend),
+                         d(x.def, y.def)});
+    }
+    if (fap == kExpressionFap) {
+        const auto &x = a.expression, &y = b.expression;
+        return std::max({d(x.select1, y.select1), d(x.intensity1, y.intensity1),
+                         d(x.select2, y.select2), d(x.intensity2, y.intensity2),
+                         d(x.init_face, y.init_face), d(x.def, y.def)});
+    }
+    return std::abs(a.value(fap) - b.value(fap));
+}
+
+StreamComparer::StreamComparer(const Header& a, const Header& b, const Tolerances& tolerances) {
+    result_.a = a;
+    result_.b = b;
+    result_.tolerances = tolerances;
+}
+
+std::int64_t StreamComparer::positions() const {
+    const Header &a = result_.a, &b = result_.b;
+    return a.frame_rate == b.frame_rate ? std::max(a.frame_count, b.frame_count) : a.frame_count;
+}
+
+std::optional<std::int64_t> StreamComparer::b_index(std::int64_t position) const {
+    const Header &a = result_.a, &b = result_.b;
+    if (a.frame_rate == b.frame_rate) return position;
+    // Latest frame of B at or before A's frame time position / fps_a (small epsilon: the times
+    // of both streams are exact multiples of their frame periods).
+    const auto j = static_cast<std::int64_t>(
+        std::floor(static_cast<double>(position) * b.frame_rate / a.frame_rate + 1e-9));
+    if (j >= b.frame_count) return std::nullopt;
+    return j;
+}
+
+void StreamComparer::compare(std::int64_t position, const Frame& a, const Frame& b) {
+    ++result_.frames_compared;
+    for (int fap = 1; fap <= kFapCount; ++fap) {
+        FapDifference& d = result_.faps[static_cast<std::size_t>(fap)];
+        const bool on_a = a.mask.test(fap), on_b = b.mask.test(fap);
+        if (on_a != on_b) {
+            (on_a ? d.mask_only_a : d.mask_only_b)++;
+            if (d.first_mask < 0) d.first_mask = position;
+            continue;
+        }
+        if (!on_a) continue;
+        const double diff = field_difference(a, b, fap);
+        d.max = std::max(d.max, diff);
+        d.sum_squares += diff * diff;
+        ++d.compared;
+        if (diff > result_.tolerances.of(fap)) {
+            ++d.beyond;
+            if (d.first_beyond < 0) d.first_beyond = position;
+        }
+    }
+}
+
+StreamDifference compare_streams(Reader& a, Reader& b, const Tolerances& tolerances) {
+    const Header &ha = a.header(), &hb = b.header();
+    StreamComparer comparer(ha, hb, tolerances);
+    FrameCursor ca(a), cb(b);
+    const Frame none;
+    for (std::int64_t i = 0; i < comparer.positions(); ++i) {
+        const std::optional<std::int64_t> j = comparer.b_index(i);
+        if (!j) break;
+        const Frame& fa = i < ha.frame_count ? ca.at(i) : none;
+        const Frame& fb = *j < hb.frame_count ? cb.at(*j) : none;
+        comparer.compare(i, fa, fb);
+    }
+    ca.drain(); // a malformed tail is trouble even past the compared range
+    cb.drain();
+    return comparer.result();
+}
+
+} // namespace fapgen::fap

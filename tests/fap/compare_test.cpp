@@ -1,0 +1,191 @@
+// fap::compare_streams and StreamComparer: per-FAP max, RMS and first frame beyond tolerance,
+// mask and header differences, sample and hold across frame rates. Expected values are worked
+// out by hand from the frames written in each test.
+#include "fapgen/fap/compare.hpp"
+#include "support.hpp"
+
+#include <cmath>
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+#include <sstream>
+
+namespace fapgen::fap {
+namespace {
+
+constexpr int kPitch = 48; // head_pitch
+
+// A stream animating head_pitch with `values`, one frame each.
+std::string pitch_stream(const std::vector<int>& values, double fps = 25, std::string name = "s",
+                         std::string version = "2.1") {
+    std::string text = fmt::format("{} {} {} {}\n", version, name, fps, values.size());
+    for (std::size_t i = 0; i < values.size(); ++i)
+        text += test::mask_line({kPitch}) + "\n" + fmt::format("{} {}\n", i, values[i]);
+    return text;
+}
+
+StreamDifference compare_texts(const std::string& a, const std::string& b,
+                               const Tolerances& tolerances = {}) {
+    std::istringstream in_a(a), in_b(b);
+    Reader ra(in_a, "a.fap"), rb(in_b, "b.fap");
+    return compare_streams(ra, rb, tolerances);
+}
+
+TEST(CompareStreams, IdenticalStreamsAreEqual) {
+    const std::string s = pitch_stream({0, 100, -200});
+    StreamDifference d = compare_texts(s, s);
+    EXPECT_TRUE(d.equal());
+    EXPECT_EQ(d.frames_compared, 3);
+    EXPECT_EQ(d.of(kPitch).compared, 3);
+    EXPECT_EQ(d.of(kPitch).max, 0.0);
+    EXPECT_EQ(d.of(kPitch).first_beyond, -1);
+    EXPECT_EQ(d.of(3).compared, 0); // never animated
+    EXPECT_TRUE(d.header_differences().empty());
+}
+
+TEST(CompareStreams, MaxRmsAndFirstFrameBeyondTolerance) {
+    // Differences 0, 30, 50: max 50, RMS sqrt((0 + 900 + 2500) / 3) = 33.665.
+    const std::string a = pitch_stream({0, 100, 200}), b = pitch_stream({0, 130, 150});
+    StreamDifference d = compare_texts(a, b, Tolerances::uniform(40));
+    const FapDifference& p = d.of(kPitch);
+    EXPECT_EQ(p.compared, 3);
+    EXPECT_EQ(p.max, 50.0);
+    EXPECT_NEAR(p.rms(), 33.665, 0.001);
+    EXPECT_EQ(p.beyond, 1);
+    EXPECT_EQ(p.first_beyond, 2);
+    EXPECT_TRUE(d.values_differ());
+    EXPECT_FALSE(d.equal());
+
+    Tolerances tight = Tolerances::uniform(40);
+    tight.set(kPitch, 25);
+    EXPECT_EQ(compare_texts(a, b, tight).of(kPitch).beyond, 2);
+    EXPECT_EQ(compare_texts(a, b, tight).of(kPitch).first_beyond, 1);
+    // Within tolerance everywhere: the streams are equal, the differences still reported.
+    StreamDifference loose = compare_texts(a, b, Tolerances::uniform(50));
+    EXPECT_TRUE(loose.equal());
+    EXPECT_EQ(loose.of(kPitch).max, 50.0);
+}
+
+TEST(CompareStreams, MaskDifferencesAreNotComparedAsZero) {
+    // Frame 1 of A also animates FAP 3 (open_jaw); B does not, and animates FAP 4 in frame 2.
+    const std::string a = "2.1 a 25 3\n" + test::mask_line({kPitch}) + "\n0 10\n" +
+                          test::mask_line({3, kPitch}) + "\n1 500 10\n" +
+                          test::mask_line({kPitch}) + "\n2 10\n";
+    const std::string b = "2.1 b 25 3\n" + test::mask_line({kPitch}) + "\n0 10\n" +
+                          test::mask_line({kPitch}) + "\n1 10\n" + test::mask_line({4, kPitch}) +
+                          "\n2 0 10\n";
+    StreamDifference d = compare_texts(a, b);
+    EXPECT_EQ(d.of(3).mask_only_a, 1);
+    EXPECT_EQ(d.of(3).mask_only_b, 0);
+    EXPECT_EQ(d.of(3).first_mask, 1);
+    EXPECT_EQ(d.of(3).compared, 0);
+    EXPECT_EQ(d.of(4).mask_only_b, 1);
+    EXPECT_EQ(d.of(4).first_mask, 2);
+    EXPECT_EQ(d.of(kPitch).max, 0.0);
+    EXPECT_TRUE(d.masks_differ());
+    EXPECT_FALSE(d.values_differ());
+    EXPECT_FALSE(d.equal());
+}
+
+TEST(CompareStreams, AFrameTheFileSkipsIsEmpty) {
+    // A numbers its frames 0 and 2 of 3: frame 1 animates nothing.
+    const std::string a = "2.1 a 25 3\n" + test::mask_line({kPitch}) + "\n0 10\n" +
+                          test::mask_line({kPitch}) + "\n2 10\n";
+    StreamDifference d = compare_texts(a, pitch_stream({10, 10, 10}));
+    EXPECT_EQ(d.of(kPitch).mask_only_b, 1);
+    EXPECT_EQ(d.of(kPitch).first_mask, 1);
+    EXPECT_EQ(d.of(kPitch).compared, 2);
+}
+
+TEST(CompareStreams, VersionAndNameDoNotCountFrameCountDoes) {
+    StreamDifference d =
+        compare_texts(pitch_stream({5, 6}, 25, "one", "2.0"), pitch_stream({5, 6}, 25, "two"));
+    EXPECT_TRUE(d.equal());
+    std::vector<HeaderDifference> h = d.header_differences();
+    ASSERT_EQ(h.size(), 2u);
+    EXPECT_EQ(h[0].field, HeaderField::version);
+    EXPECT_EQ(h[0].a, "2.0");
+    EXPECT_EQ(h[0].b, "2.1");
+    EXPECT_FALSE(h[0].counts);
+    EXPECT_EQ(header_field_key(h[1].field), "name");
+    EXPECT_EQ(h[1].a, "one");
+    EXPECT_FALSE(h[1].counts);
+
+    // B has a third frame: compared with nothing in A, a mask difference at position 2.
+    StreamDifference longer = compare_texts(pitch_stream({5, 6}), pitch_stream({5, 6, 7}));
+    EXPECT_FALSE(longer.equal());
+    EXPECT_TRUE(longer.count_differs());
+    EXPECT_EQ(longer.frames_compared, 3);
+    EXPECT_EQ(longer.of(kPitch).mask_only_b, 1);
+    EXPECT_EQ(longer.of(kPitch).first_mask, 2);
+    h = longer.header_differences();
+    ASSERT_EQ(h.size(), 1u);
+    EXPECT_EQ(header_field_key(h[0].field), "frame_count");
+    EXPECT_EQ(h[0].a, "2");
+    EXPECT_EQ(h[0].b, "3");
+    EXPECT_TRUE(h[0].counts);
+}
+
+TEST(CompareStreams, DifferentRatesCompareBAtAsFrameTimes) {
+    // A at 25 fps: frames at 0, 0.04, 0.08, 0.12 s. B at 10 fps: frames at 0 and 0.1 s. Shown
+    // at A's times: B's frames 0, 0, 0, 1, i.e. values 10, 10, 10, 20 against A's 10, 11, 12,
+    // 20: differences 0, 1, 2, 0, max 2, RMS sqrt(5 / 4) = 1.118.
+    StreamDifference d = compare_texts(pitch_stream({10, 11, 12, 20}, 25),
+                                       pitch_stream({10, 20}, 10), Tolerances::uniform(2));
+    EXPECT_EQ(d.frames_compared, 4);
+    EXPECT_EQ(d.of(kPitch).compared, 4);
+    EXPECT_EQ(d.of(kPitch).max, 2.0);
+    EXPECT_NEAR(d.of(kPitch).rms(), 1.118, 0.001);
+    EXPECT_EQ(d.of(kPitch).beyond, 0);
+    EXPECT_TRUE(d.rate_differs());
+    EXPECT_FALSE(d.equal()); // different rates always differ
+    std::vector<HeaderDifference> h = d.header_differences();
+    ASSERT_EQ(h.size(), 2u);
+    EXPECT_EQ(header_field_key(h[0].field), "frame_rate");
+    EXPECT_EQ(h[0].a, "25");
+    EXPECT_EQ(h[0].b, "10");
+    EXPECT_TRUE(h[0].counts);
+}
+
+TEST(StreamComparer, SampleAndHoldStopsAtTheEndOfB) {
+    Header a{"2.1", "a", 25, 5}, b{"2.1", "b", 10, 1};
+    StreamComparer c(a, b, {});
+    EXPECT_EQ(c.positions(), 5);
+    EXPECT_EQ(c.b_index(0), 0);
+    EXPECT_EQ(c.b_index(2), 0);            // 0.08 s: B's frame 0 still shows
+    EXPECT_EQ(c.b_index(3), std::nullopt); // 0.12 s: B's frame 1, past its single frame
+    Header b30{"2.1", "b", 30, 10};
+    StreamComparer exact(Header{"2.1", "a", 10, 3}, b30, {});
+    EXPECT_EQ(exact.b_index(1), 3); // 0.1 s is exactly B's frame 3, not 2
+    EXPECT_EQ(exact.b_index(2), 6);
+    StreamComparer same(Header{"2.1", "a", 25, 2}, Header{"2.1", "b", 25, 4}, {});
+    EXPECT_EQ(same.positions(), 4);
+    EXPECT_EQ(same.b_index(3), 3);
+}
+
+TEST(StreamComparer, VisemeAndExpressionDifferByTheirLargestField) {
+    Frame a, b;
+    a.mask.set(kVisemeFap);
+    b.mask.set(kVisemeFap);
+    a.viseme = {1, 2, 30, 0};
+    b.viseme = {1, 5, 32, 0};
+    EXPECT_EQ(field_difference(a, b, kVisemeFap), 3.0);
+    a.expression = {3, 40, 0, 0, 0, 1};
+    b.expression = {3, 10, 0, 0, 0, 0};
+    EXPECT_EQ(field_difference(a, b, kExpressionFap), 30.0);
+    StreamComparer c(Header{}, Header{}, Tolerances::uniform(2));
+    c.compare(0, a, b);
+    EXPECT_EQ(c.result().of(kVisemeFap).max, 3.0);
+    EXPECT_EQ(c.result().of(kVisemeFap).first_beyond, 0);
+    EXPECT_EQ(c.result().of(kExpressionFap).compared, 0); // masked off in both
+}
+
+TEST(CompareStreams, AMalformedTailPastTheComparedRangeThrows) {
+    // B (10 fps, 1 frame) stops the comparison at A's frame 3; A's frame 4 is still read.
+    std::string a = pitch_stream({1, 1, 1, 1});
+    a.replace(a.find(" 4\n"), 3, " 5\n"); // the header announces 5 frames
+    a += test::mask_line({kPitch}) + "\n4 x\n";
+    EXPECT_THROW(compare_texts(a, pitch_stream({1}, 10)), Error);
+}
+
+} // namespace
+} // namespace fapgen::fap
