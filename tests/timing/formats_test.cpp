@@ -12,8 +12,14 @@ Timing reference() {
     return read_timing(in, "victoria-peak.txt", std::string_view("audacity"));
 }
 
-Timing speech_only_reference() {
-    return read_file("vp-speech.txt", std::string_view("audacity"));
+// Where formats that end with the last syllable stop: the example's timing without the silence
+// that closes it.
+std::vector<Span> reference_to_last_syllable() {
+    std::vector<Span> s = spans(reference());
+    EXPECT_EQ(s.back().label, "sil"); // the example ends in a silence, or this tells nothing
+    while (!s.empty() && s.back().label == "sil")
+        s.pop_back();
+    return s;
 }
 
 struct Sample {
@@ -42,8 +48,8 @@ TEST_P(EachFormat, GivesTheSameSegmentsAsTheAudacityLabels) {
         EXPECT_EQ(spans(t), spans(reference()));
     } else {
         // Leading silence is implied by the first time; pauses are explicit.
-        EXPECT_EQ(spans(t, false), spans(speech_only_reference(), false));
-        EXPECT_EQ(t.segments.back().end, speech_only_reference().segments.back().end);
+        EXPECT_EQ(spans(t, false), spans(reference(), false));
+        EXPECT_EQ(t.segments.back().end, reference_to_last_syllable().back().end);
     }
 }
 
