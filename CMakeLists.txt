@@ -9,6 +9,7 @@ endif()
 
 option(FAPGEN_BUILD_TESTS "Build fapgen's unit and conformance tests" ${FAPGEN_TOP_LEVEL})
 option(FAPGEN_INSTALL "Generate fapgen's install rules" ${FAPGEN_TOP_LEVEL})
+option(FAPGEN_BUILD_SPEAK "Build fapgen-speak (GPL-3, links libespeak-ng)" ${FAPGEN_TOP_LEVEL})
 set(FAPGEN_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined")
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)

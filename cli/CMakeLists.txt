@@ -13,4 +13,6 @@ if(FAPGEN_INSTALL)
   install(TARGETS fapgen EXPORT fapgenTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()
 
-add_subdirectory(speak) # fapgen-speak: GPL-3 (links libespeak-ng), built when it is found
+if(FAPGEN_BUILD_SPEAK)
+  add_subdirectory(speak) # fapgen-speak: GPL-3 (links libespeak-ng)
+endif()

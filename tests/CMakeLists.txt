@@ -14,11 +14,11 @@ add_subdirectory(fap)
 add_subdirectory(synth)
 add_subdirectory(bench)
 add_subdirectory(cli)
-foreach(area timing readings speak)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
-    add_subdirectory(${area})
-  endif()
-endforeach()
+add_subdirectory(timing)
+add_subdirectory(readings)
+if(FAPGEN_BUILD_SPEAK)
+  add_subdirectory(speak)
+endif()
 
 # The installed package works for a project outside this tree. Its libraries would carry
 # sanitizer references the consumer does not link, so sanitizer runs leave it out.

@@ -1,13 +1,16 @@
 # fapgen-speak links libespeak-ng (GPL-3), so it is a separate, GPL-3 program (COPYING-NOTE.md):
-# the fapgen library and the `fapgen` program do not link it and stay MIT.
+# the fapgen library and the `fapgen` program do not link it and stay MIT. Built when
+# FAPGEN_BUILD_SPEAK is ON (the default at top level); then espeak-ng must be there.
 find_package(PkgConfig QUIET)
 if(PkgConfig_FOUND)
-  pkg_check_modules(ESPEAK_NG IMPORTED_TARGET espeak-ng)
+  pkg_check_modules(ESPEAK_NG QUIET IMPORTED_TARGET espeak-ng)
 endif()
 if(NOT ESPEAK_NG_FOUND)
-  message(STATUS "fapgen: libespeak-ng not found (apt-get install libespeak-ng-dev); "
-                 "fapgen-speak will not be built")
-  return()
+  message(FATAL_ERROR
+    "fapgen: FAPGEN_BUILD_SPEAK is ON but libespeak-ng was not found through pkg-config. "
+    "Install Debian's 'libespeak-ng-dev' and 'pkg-config' (apt-get install libespeak-ng-dev "
+    "pkg-config), or configure with -DFAPGEN_BUILD_SPEAK=OFF to build fapgen without "
+    "fapgen-speak.")
 endif()
 message(STATUS "fapgen: building fapgen-speak with espeak-ng ${ESPEAK_NG_VERSION} (GPL-3)")
 

@@ -1,12 +1,10 @@
-# fapgen-speak piped into fapgen synth, for real, with espeak-ng (cli/speak/).
-if(NOT TARGET fapgen-speak)
-  message(STATUS "fapgen: fapgen-speak is not built; its integration tests are skipped")
-  return()
-endif()
+# fapgen-speak piped into fapgen synth, for real, with espeak-ng (cli/speak/); added by
+# tests/CMakeLists.txt when FAPGEN_BUILD_SPEAK is ON. sox reads the WAV it writes.
 find_program(FAPGEN_SOX sox)
 if(NOT FAPGEN_SOX)
-  message(STATUS "fapgen: sox not found (apt-get install sox); fapgen-speak's tests are skipped")
-  return()
+  message(FATAL_ERROR
+    "fapgen: fapgen-speak's tests need sox to read the speech it writes (apt-get install sox); "
+    "or configure with -DFAPGEN_BUILD_SPEAK=OFF or -DFAPGEN_BUILD_TESTS=OFF.")
 endif()
 
 set(example "${PROJECT_SOURCE_DIR}/examples/victoria-peak.pw")
