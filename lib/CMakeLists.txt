@@ -18,4 +18,6 @@ if(FAPGEN_INSTALL)
           ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
           LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
   install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  # The readings table comes from Unicode's data: its notice goes with every install.
+  install(FILES readings/UNICODE-NOTICE.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
 endif()

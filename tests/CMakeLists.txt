@@ -28,3 +28,14 @@ add_test(NAME package.consumer
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/consumer-work -DGENERATOR=${CMAKE_GENERATOR}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
 set_tests_properties(package.consumer PROPERTIES LABELS no-sanitizer)
+# The install carries the notices the README promises: fapgen's licence, Unicode's for the
+# readings table, and the GPL note with fapgen-speak when it is built.
+add_test(NAME package.install_notices
+         COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DSOURCE=${PROJECT_SOURCE_DIR}
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/install-notices-work
+                 -DDOCDIR=${CMAKE_INSTALL_DOCDIR} -DBINDIR=${CMAKE_INSTALL_BINDIR}
+                 -DSPEAK=${FAPGEN_BUILD_SPEAK}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/install/notices.cmake)
+# Both install from the same build folder, whose install manifest they would both write.
+set_tests_properties(package.consumer package.install_notices PROPERTIES
+                     RESOURCE_LOCK fapgen-install)

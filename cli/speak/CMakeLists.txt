@@ -27,4 +27,6 @@ fapgen_target_defaults(fapgen-speak)
 
 if(FAPGEN_INSTALL)
   install(TARGETS fapgen-speak RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  install(FILES COPYING-NOTE.md DESTINATION ${CMAKE_INSTALL_DOCDIR}
+          RENAME fapgen-speak-COPYING-NOTE.md)
 endif()
