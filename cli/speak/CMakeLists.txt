@@ -14,14 +14,18 @@ if(NOT ESPEAK_NG_FOUND)
 endif()
 message(STATUS "fapgen: building fapgen-speak with espeak-ng ${ESPEAK_NG_VERSION} (GPL-3)")
 
-add_executable(fapgen-speak
-  main.cpp
+# Everything but main, for fapgen-speak and its unit tests (tests/speak/); GPL-3 like them.
+add_library(fapgen_speak_parts STATIC
   espeak_speech.cpp
   syllable_timing.cpp
   timing_output.cpp
   wav_file.cpp)
-target_link_libraries(fapgen-speak PRIVATE fapgen::synth PkgConfig::ESPEAK_NG
-                                           Boost::program_options fmt::fmt)
+target_include_directories(fapgen_speak_parts PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(fapgen_speak_parts PUBLIC fapgen::synth PkgConfig::ESPEAK_NG fmt::fmt)
+fapgen_target_defaults(fapgen_speak_parts)
+
+add_executable(fapgen-speak main.cpp)
+target_link_libraries(fapgen-speak PRIVATE fapgen_speak_parts Boost::program_options)
 target_compile_definitions(fapgen-speak PRIVATE FAPGEN_VERSION="${PROJECT_VERSION}")
 fapgen_target_defaults(fapgen-speak)
 

@@ -32,7 +32,7 @@ int collect(short* wav, int samples, espeak_EVENT* events) {
         }
         event.text_position = static_cast<std::size_t>(e->text_position);
         event.length = static_cast<std::size_t>(e->length);
-        event.sample = e->sample;
+        event.time = speech->time_of(e->sample); // the one conversion from samples
         speech->events.push_back(std::move(event));
     }
     return 0; // continue synthesis
@@ -53,6 +53,10 @@ int initialise() {
 }
 
 } // namespace
+
+synth::Ticks ticks_of_samples(std::int64_t samples, int sample_rate) {
+    return (samples * synth::kTicksPerSecond + sample_rate / 2) / sample_rate;
+}
 
 Speech speak(std::string_view text, const std::string& voice, int rate_wpm) {
     Speech speech;

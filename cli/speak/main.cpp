@@ -109,24 +109,22 @@ int run(const Options& o) {
     SpokenText spoken = text_for_syllables(syllables);
     Speech speech = speak(spoken.text, voice_for(*language), o.rate);
     std::vector<SpokenSyllable> timed = time_syllables(syllables, spoken, speech);
-    const auto total = static_cast<std::int64_t>(speech.pcm.size());
+    const synth::Ticks total = speech.duration();
 
     if (!o.wav.empty()) write_wav_atomically(o.wav, speech.sample_rate, speech.pcm);
     std::ostringstream timing;
-    format->write(timing, timed, total, speech.sample_rate);
+    format->write(timing, timed, total);
     std::cout << timing.str() << std::flush;
     if (!std::cout) throw std::runtime_error("<stdout>: cannot write the timing");
 
     if (o.verbose) {
-        std::int64_t end = speech_end(speech.pcm);
-        std::int64_t last = timed.back().samples.end;
+        const synth::Ticks end = speech_end(speech);
+        const synth::Ticks last = timed.back().syllable.end();
         std::cerr << fmt::format(
             "fapgen-speak: voice {}, {} Hz, {} syllables, {} s of audio; speech ends at {} s "
             "(last sample above -46 dBFS), the last syllable at {} s ({:+.1f} ms)\n",
-            voice_for(*language), speech.sample_rate, timed.size(),
-            seconds(total, speech.sample_rate), seconds(end, speech.sample_rate),
-            seconds(last, speech.sample_rate),
-            1000.0 * static_cast<double>(last - end) / speech.sample_rate);
+            voice_for(*language), speech.sample_rate, timed.size(), seconds(total), seconds(end),
+            seconds(last), static_cast<double>(last - end) / synth::kTicksPerMillisecond);
     }
     return kExitOk;
 }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
+#include <optional>
 #include <stdexcept>
 
 namespace fapgen::speak {
@@ -43,41 +44,41 @@ std::vector<SpokenSyllable> time_syllables(const std::vector<std::string>& sylla
             throw std::runtime_error(fmt::format("espeak-ng did not speak syllable {} '{}' as a "
                                                  "word of its own",
                                                  i + 1, syllables[i]));
-        SpokenSyllable s;
-        s.label = syllables[i];
-        s.samples.start = events[e].sample;
+        const synth::Ticks start = events[e].time;
         // Its phonemes, up to the boundary or pause after them; a second WORD event inside the
         // syllable (espeak-ng splitting it) is taken as part of it.
-        std::int64_t end = -1;
+        std::vector<synth::Timed<std::string>> phones;
+        std::optional<synth::Ticks> end;
         for (++e; e < events.size(); ++e) {
             const SpeechEvent& ev = events[e];
             if (ev.kind == SpeechEvent::Kind::word && !belongs(ev)) break;
             if (ev.kind == SpeechEvent::Kind::end ||
-                (ev.kind == SpeechEvent::Kind::phoneme && is_pause(ev) && !s.phones.empty())) {
-                end = ev.sample;
+                (ev.kind == SpeechEvent::Kind::phoneme && is_pause(ev) && !phones.empty())) {
+                end = ev.time;
                 break;
             }
             if (ev.kind != SpeechEvent::Kind::phoneme || is_pause(ev)) continue;
-            if (!s.phones.empty()) s.phones.back().samples.end = ev.sample;
-            std::int64_t start = s.phones.empty() ? s.samples.start : ev.sample;
-            s.phones.push_back({ev.phoneme, {start, ev.sample}});
+            if (!phones.empty()) phones.back().time.end = ev.time;
+            phones.push_back({{phones.empty() ? start : ev.time, ev.time}, ev.phoneme});
         }
-        if (s.phones.empty())
+        if (phones.empty())
             throw std::runtime_error(fmt::format("espeak-ng spoke no phonemes for syllable {} "
                                                  "'{}'",
                                                  i + 1, syllables[i]));
-        if (end < 0) end = e < events.size() ? events[e].sample : std::ssize(speech.pcm);
-        s.phones.back().samples.end = end;
-        s.samples.end = end;
+        if (!end) end = e < events.size() ? events[e].time : speech.duration();
+        phones.back().time.end = *end;
+        SpokenSyllable s{{{start, *end}, syllables[i]},
+                         synth::Timeline<std::string>(std::move(phones))};
         timed.push_back(std::move(s));
     }
     return timed;
 }
 
-std::int64_t speech_end(const std::vector<std::int16_t>& pcm, double threshold) {
+synth::Ticks speech_end(const Speech& speech, double threshold) {
     const double limit = threshold * 32768.0;
-    for (std::size_t i = pcm.size(); i > 0; --i)
-        if (std::abs(static_cast<double>(pcm[i - 1])) > limit) return static_cast<std::int64_t>(i);
+    for (std::size_t i = speech.pcm.size(); i > 0; --i)
+        if (std::abs(static_cast<double>(speech.pcm[i - 1])) > limit)
+            return speech.time_of(static_cast<std::int64_t>(i));
     return 0;
 }
 

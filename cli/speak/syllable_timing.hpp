@@ -13,20 +13,11 @@
 
 namespace fapgen::speak {
 
-struct Span {
-    std::int64_t start = 0; // samples
-    std::int64_t end = 0;
-};
-
-struct SpokenPhone {
-    std::string label; // espeak-ng's mnemonic: "t", "aai", "N"
-    Span samples;
-};
-
+// A syllable as spoken: its label with its tone digit, as given ("taai3"), over its interval,
+// and its phones, espeak-ng's mnemonics ("t", "aai", "N"), over theirs.
 struct SpokenSyllable {
-    std::string label; // with its tone digit, as given: "taai3"
-    Span samples;
-    std::vector<SpokenPhone> phones;
+    synth::Timed<std::string> syllable;
+    synth::Timeline<std::string> phones;
 };
 
 // The text that speaks `syllables` one word each, and where each begins in it (1-based
@@ -44,8 +35,8 @@ SpokenText text_for_syllables(const std::vector<std::string>& syllables);
 std::vector<SpokenSyllable> time_syllables(const std::vector<std::string>& syllables,
                                            const SpokenText& spoken, const Speech& speech);
 
-// The end of the speech in the PCM: one past the last sample louder than `threshold` of full
-// scale (0.005 is -46 dBFS).
-std::int64_t speech_end(const std::vector<std::int16_t>& pcm, double threshold = 0.005);
+// The end of the speech: one past the last sample louder than `threshold` of full scale (0.005
+// is -46 dBFS).
+synth::Ticks speech_end(const Speech& speech, double threshold = 0.005);
 
 } // namespace fapgen::speak

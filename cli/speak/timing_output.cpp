@@ -4,72 +4,66 @@
 
 namespace fapgen::speak {
 
-std::string seconds(std::int64_t samples, int sample_rate) {
-    // Rounded to the nearest 100 ns tick, in integers, so that no two writers disagree.
-    std::int64_t ticks = (samples * 10'000'000 + sample_rate / 2) / sample_rate;
-    return fmt::format("{}.{:07}", ticks / 10'000'000, ticks % 10'000'000);
+std::string seconds(synth::Ticks time) {
+    return fmt::format("{}.{:07}", time / synth::kTicksPerSecond, time % synth::kTicksPerSecond);
 }
 
 namespace {
 
-struct Interval {
-    std::int64_t start = 0, end = 0;
-    std::string label;
-};
+using Tiles = synth::Timeline<std::string>;
+
+// Appends `item` to tiles that reach `t`, with `sil` in the gap before it.
+void append_tile(Tiles& tiles, synth::Ticks& t, const synth::Timed<std::string>& item) {
+    if (item.start() > t) tiles.push_back({t, item.start()}, "sil");
+    tiles.push_back(item);
+    t = item.end();
+}
 
 // Syllables with `sil` in every gap, tiling [0, total]: what both formats list.
-std::vector<Interval> tiled_syllables(const std::vector<SpokenSyllable>& syllables,
-                                      std::int64_t total) {
-    std::vector<Interval> tiles;
-    std::int64_t t = 0;
-    for (const SpokenSyllable& s : syllables) {
-        if (s.samples.start > t) tiles.push_back({t, s.samples.start, "sil"});
-        tiles.push_back({s.samples.start, s.samples.end, s.label});
-        t = s.samples.end;
-    }
-    if (total > t) tiles.push_back({t, total, "sil"});
+Tiles tiled_syllables(const std::vector<SpokenSyllable>& syllables, synth::Ticks total) {
+    Tiles tiles;
+    synth::Ticks t = 0;
+    for (const SpokenSyllable& s : syllables)
+        append_tile(tiles, t, s.syllable);
+    if (total > t) tiles.push_back({t, total}, "sil");
     return tiles;
 }
 
-std::vector<Interval> tiled_phones(const std::vector<SpokenSyllable>& syllables,
-                                   std::int64_t total) {
-    std::vector<Interval> tiles;
-    std::int64_t t = 0;
+Tiles tiled_phones(const std::vector<SpokenSyllable>& syllables, synth::Ticks total) {
+    Tiles tiles;
+    synth::Ticks t = 0;
     for (const SpokenSyllable& s : syllables)
-        for (const SpokenPhone& p : s.phones) {
-            if (p.samples.start > t) tiles.push_back({t, p.samples.start, "sil"});
-            tiles.push_back({p.samples.start, p.samples.end, p.label});
-            t = p.samples.end;
-        }
-    if (total > t) tiles.push_back({t, total, "sil"});
+        for (const synth::Timed<std::string>& p : s.phones)
+            append_tile(tiles, t, p);
+    if (total > t) tiles.push_back({t, total}, "sil");
     return tiles;
 }
 
 void write_audacity(std::ostream& out, const std::vector<SpokenSyllable>& syllables,
-                    std::int64_t total, int rate) {
-    for (const Interval& i : tiled_syllables(syllables, total))
-        out << seconds(i.start, rate) << '\t' << seconds(i.end, rate) << '\t' << i.label << '\n';
+                    synth::Ticks total) {
+    for (const synth::Timed<std::string>& i : tiled_syllables(syllables, total))
+        out << seconds(i.start()) << '\t' << seconds(i.end()) << '\t' << i.value << '\n';
 }
 
-void write_tier(std::ostream& out, int number, std::string_view name,
-                const std::vector<Interval>& tiles, std::int64_t total, int rate) {
+void write_tier(std::ostream& out, int number, std::string_view name, const Tiles& tiles,
+                synth::Ticks total) {
     out << fmt::format("    item [{}]:\n        class = \"IntervalTier\"\n        name = \"{}\"\n"
                        "        xmin = 0\n        xmax = {}\n        intervals: size = {}\n",
-                       number, name, seconds(total, rate), tiles.size());
+                       number, name, seconds(total), tiles.size());
     for (std::size_t k = 0; k < tiles.size(); ++k)
         out << fmt::format("        intervals [{}]:\n            xmin = {}\n            xmax = "
                            "{}\n            text = \"{}\"\n",
-                           k + 1, seconds(tiles[k].start, rate), seconds(tiles[k].end, rate),
-                           tiles[k].label);
+                           k + 1, seconds(tiles[k].start()), seconds(tiles[k].end()),
+                           tiles[k].value);
 }
 
 void write_textgrid(std::ostream& out, const std::vector<SpokenSyllable>& syllables,
-                    std::int64_t total, int rate) {
+                    synth::Ticks total) {
     out << fmt::format("File type = \"ooTextFile\"\nObject class = \"TextGrid\"\n\nxmin = 0\n"
                        "xmax = {}\ntiers? <exists>\nsize = 2\nitem []:\n",
-                       seconds(total, rate));
-    write_tier(out, 1, "syllables", tiled_syllables(syllables, total), total, rate);
-    write_tier(out, 2, "phones", tiled_phones(syllables, total), total, rate);
+                       seconds(total));
+    write_tier(out, 1, "syllables", tiled_syllables(syllables, total), total);
+    write_tier(out, 2, "phones", tiled_phones(syllables, total), total);
 }
 
 } // namespace

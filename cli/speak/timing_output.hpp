@@ -12,8 +12,9 @@ namespace fapgen::speak {
 struct TimingOutputFormat {
     std::string_view key;
     std::string_view description;
+    // `total`: the length of the speech; pauses fill what the syllables leave of [0, total].
     void (*write)(std::ostream& out, const std::vector<SpokenSyllable>& syllables,
-                  std::int64_t total_samples, int sample_rate);
+                  synth::Ticks total);
 };
 
 // audacity: one label per syllable (seconds), with `sil` for pauses — read by every fapgen;
@@ -21,7 +22,7 @@ struct TimingOutputFormat {
 const std::vector<TimingOutputFormat>& timing_output_formats();
 const TimingOutputFormat* find_timing_output_format(std::string_view key);
 
-// Samples to seconds as a fixed 7-decimal string (100 ns, fapgen's tick), e.g. "0.2297279".
-std::string seconds(std::int64_t samples, int sample_rate);
+// Ticks as seconds, a fixed 7-decimal string (100 ns, one tick), e.g. "0.2297279".
+std::string seconds(synth::Ticks time);
 
 } // namespace fapgen::speak

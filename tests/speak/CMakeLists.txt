@@ -1,5 +1,13 @@
-# fapgen-speak piped into fapgen synth, for real, with espeak-ng (cli/speak/); added by
-# tests/CMakeLists.txt when FAPGEN_BUILD_SPEAK is ON. sox reads the WAV it writes.
+# fapgen-speak's tests, added by tests/CMakeLists.txt when FAPGEN_BUILD_SPEAK is ON.
+
+# Unit tests: syllables and phones timed from espeak-ng's events, and the timing printed.
+add_executable(speak_tests timing_test.cpp)
+target_link_libraries(speak_tests PRIVATE fapgen_speak_parts GTest::gtest_main)
+fapgen_target_defaults(speak_tests)
+gtest_discover_tests(speak_tests TEST_PREFIX speak. DISCOVERY_TIMEOUT 30)
+
+# fapgen-speak piped into fapgen synth, for real, with espeak-ng (cli/speak/). sox reads the WAV
+# it writes.
 find_program(FAPGEN_SOX sox)
 if(NOT FAPGEN_SOX)
   message(FATAL_ERROR
