@@ -4,10 +4,12 @@
 #include "fapgen/fap/compare.hpp"
 #include "support.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <sstream>
+#include <streambuf>
 
 namespace fapgen::fap {
 namespace {
@@ -22,6 +24,39 @@ std::string pitch_stream(const std::vector<int>& values, double fps = 25, std::s
         text += test::mask_line({kPitch}) + "\n" + fmt::format("{} {}\n", i, values[i]);
     return text;
 }
+
+// A head_pitch stream of `frames` frames at 25 fps, value k % 100 + offset at frame k, made one
+// frame at a time when its reader asks; `lead` is the other stream's generator, for checking
+// that neither runs ahead.
+class PitchGenerator : public std::streambuf {
+public:
+    PitchGenerator(std::int64_t frames, int offset) : frames_(frames), offset_(offset) {
+        chunk_ = fmt::format("2.1 g 25 {}\n", frames);
+        setg(chunk_.data(), chunk_.data(), chunk_.data() + chunk_.size());
+    }
+    void watch(const PitchGenerator* other) { other_ = other; }
+    std::int64_t produced() const { return produced_; }
+    std::int64_t largest_lead() const { return largest_lead_; }
+
+protected:
+    int_type underflow() override {
+        if (produced_ == frames_) return traits_type::eof();
+        chunk_ = test::mask_line({kPitch}) +
+                 fmt::format("\n{} {}\n", produced_, produced_ % 100 + offset_);
+        ++produced_;
+        if (other_) largest_lead_ = std::max(largest_lead_, produced_ - other_->produced());
+        setg(chunk_.data(), chunk_.data(), chunk_.data() + chunk_.size());
+        return traits_type::to_int_type(chunk_[0]);
+    }
+
+private:
+    std::int64_t frames_;
+    int offset_;
+    std::int64_t produced_ = 0;
+    std::int64_t largest_lead_ = 0;
+    const PitchGenerator* other_ = nullptr;
+    std::string chunk_;
+};
 
 StreamDifference compare_texts(const std::string& a, const std::string& b,
                                const Tolerances& tolerances = {}) {
@@ -185,6 +220,24 @@ TEST(CompareStreams, AMalformedTailPastTheComparedRangeThrows) {
     a.replace(a.find(" 4\n"), 3, " 5\n"); // the header announces 5 frames
     a += test::mask_line({kPitch}) + "\n4 x\n";
     EXPECT_THROW(compare_texts(a, pitch_stream({1}, 10)), Error);
+}
+
+TEST(CompareStreams, ReadsBothStreamsInStep) {
+    // 50,000 frames each (about 7 MB of text): the comparison keeps one frame of each.
+    constexpr std::int64_t kFrames = 50'000;
+    PitchGenerator ga(kFrames, 0), gb(kFrames, 3);
+    ga.watch(&gb);
+    gb.watch(&ga);
+    std::istream in_a(&ga), in_b(&gb);
+    Reader ra(in_a, "a.fap"), rb(in_b, "b.fap");
+    StreamDifference d = compare_streams(ra, rb, Tolerances::uniform(2));
+    EXPECT_EQ(d.frames_compared, kFrames);
+    EXPECT_EQ(d.of(kPitch).compared, kFrames);
+    EXPECT_EQ(d.of(kPitch).max, 3.0);
+    EXPECT_EQ(d.of(kPitch).beyond, kFrames);
+    EXPECT_EQ(d.of(kPitch).first_beyond, 0);
+    EXPECT_LE(ga.largest_lead(), 2); // neither stream is read ahead of the other
+    EXPECT_LE(gb.largest_lead(), 2);
 }
 
 } // namespace
