@@ -6,11 +6,14 @@
 // Cantonese: Jyutping with tone digits, kept as written. Mandarin: tone-marked pinyin turned
 // into tone digits (tone 5 for the unmarked neutral tone) and ü written as v (lüè -> lve4);
 // ü after j, q, x and y is already written u in pinyin, so it stays u.
+#include "fapgen/fap/utf8.hpp"
+
 #include <algorithm>
 #include <cstdint>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <iterator>
 #include <map>
 #include <optional>
 #include <sstream>
@@ -26,45 +29,42 @@ struct Character {
 };
 
 struct ToneMarkedVowel {
-    std::string_view marked; // UTF-8
-    char base;               // 'v' stands for ü
+    char32_t marked;
+    char base; // 'v' stands for ü
     int tone;
 };
 
 // Every tone-marked letter kMandarin uses, plus the syllabic nasals (ḿ, ń, ň, ǹ).
 constexpr ToneMarkedVowel kMarkedVowels[] = {
-    {"ā", 'a', 1}, {"á", 'a', 2}, {"ǎ", 'a', 3}, {"à", 'a', 4}, {"ē", 'e', 1}, {"é", 'e', 2},
-    {"ě", 'e', 3}, {"è", 'e', 4}, {"ī", 'i', 1}, {"í", 'i', 2}, {"ǐ", 'i', 3}, {"ì", 'i', 4},
-    {"ō", 'o', 1}, {"ó", 'o', 2}, {"ǒ", 'o', 3}, {"ò", 'o', 4}, {"ū", 'u', 1}, {"ú", 'u', 2},
-    {"ǔ", 'u', 3}, {"ù", 'u', 4}, {"ǖ", 'v', 1}, {"ǘ", 'v', 2}, {"ǚ", 'v', 3}, {"ǜ", 'v', 4},
-    {"ü", 'v', 5}, {"ḿ", 'm', 2}, {"ń", 'n', 2}, {"ň", 'n', 3}, {"ǹ", 'n', 4},
+    {U'ā', 'a', 1}, {U'á', 'a', 2}, {U'ǎ', 'a', 3}, {U'à', 'a', 4}, {U'ē', 'e', 1}, {U'é', 'e', 2},
+    {U'ě', 'e', 3}, {U'è', 'e', 4}, {U'ī', 'i', 1}, {U'í', 'i', 2}, {U'ǐ', 'i', 3}, {U'ì', 'i', 4},
+    {U'ō', 'o', 1}, {U'ó', 'o', 2}, {U'ǒ', 'o', 3}, {U'ò', 'o', 4}, {U'ū', 'u', 1}, {U'ú', 'u', 2},
+    {U'ǔ', 'u', 3}, {U'ù', 'u', 4}, {U'ǖ', 'v', 1}, {U'ǘ', 'v', 2}, {U'ǚ', 'v', 3}, {U'ǜ', 'v', 4},
+    {U'ü', 'v', 5}, {U'ḿ', 'm', 2}, {U'ń', 'n', 2}, {U'ň', 'n', 3}, {U'ǹ', 'n', 4},
 };
 
-// "lüè" -> "lve4", "le" -> "le5"; nullopt for anything that is not one pinyin syllable.
+// "lüè" -> "lve4", "le" -> "le5"; nullopt for anything that is not one pinyin syllable,
+// including text that is not UTF-8.
 std::optional<std::string> pinyin_with_tone_digit(std::string_view marked) {
     std::string letters;
     int tone = 0;
-    std::size_t i = 0;
-    while (i < marked.size()) {
-        char c = marked[i];
-        if (c >= 'a' && c <= 'z') {
-            letters += c;
-            ++i;
+    for (std::size_t i = 0; i < marked.size();) {
+        const fapgen::fap::utf8::Sequence s = fapgen::fap::utf8::decode_first(marked.substr(i));
+        if (s.fault != fapgen::fap::utf8::Fault::none) return std::nullopt;
+        i += s.length;
+        if (s.code_point >= U'a' && s.code_point <= U'z') {
+            letters += static_cast<char>(s.code_point);
             continue;
         }
-        bool found = false;
-        for (const ToneMarkedVowel& v : kMarkedVowels) {
-            if (marked.substr(i, v.marked.size()) != v.marked) continue;
-            if (v.tone != 5) {
-                if (tone != 0) return std::nullopt; // two tone marks
-                tone = v.tone;
-            }
-            letters += v.base;
-            i += v.marked.size();
-            found = true;
-            break;
+        const auto v =
+            std::find_if(std::begin(kMarkedVowels), std::end(kMarkedVowels),
+                         [&](const ToneMarkedVowel& m) { return m.marked == s.code_point; });
+        if (v == std::end(kMarkedVowels)) return std::nullopt;
+        if (v->tone != 5) {
+            if (tone != 0) return std::nullopt; // two tone marks
+            tone = v->tone;
         }
-        if (!found) return std::nullopt;
+        letters += v->base;
     }
     if (letters.empty()) return std::nullopt;
     return letters + static_cast<char>('0' + (tone == 0 ? 5 : tone));

@@ -20,6 +20,7 @@ endif()
 
 # A host tool: it runs during the build and is never installed or linked into fapgen.
 add_executable(fapgen_generate_readings ${CMAKE_CURRENT_LIST_DIR}/generate_readings.cpp)
+target_link_libraries(fapgen_generate_readings PRIVATE fapgen::fap) # fap::utf8
 fapgen_target_defaults(fapgen_generate_readings)
 
 set(FAPGEN_READINGS_DIR "${CMAKE_CURRENT_BINARY_DIR}/readings")
