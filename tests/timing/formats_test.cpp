@@ -89,24 +89,34 @@ TEST(Textgrid, TierOptionPicksATier) {
 }
 
 TEST(Textgrid, ReadsUtf16AsPraatWritesIt) {
-    std::string utf8 = "File type = \"ooTextFile\"\nObject class = \"TextGrid\"\n\n0\n0.5\n"
-                       "<exists>\n1\n\"IntervalTier\"\n\"音節\"\n0\n0.5\n1\n0\n0.5\n\"太\"\n";
+    // The compiler encodes the text as UTF-16; written little-endian after a byte-order mark.
+    const std::u16string text =
+        u"File type = \"ooTextFile\"\nObject class = \"TextGrid\"\n\n0\n0.5\n"
+        u"<exists>\n1\n\"IntervalTier\"\n\"音節\"\n0\n0.5\n1\n0\n0.5\n\"太\"\n";
     std::string utf16 = "\xFF\xFE";
-    for (std::size_t i = 0; i < utf8.size();) { // enough UTF-8 decoding for this text
-        auto c = static_cast<unsigned char>(utf8[i]);
-        unsigned cp = c;
-        std::size_t n = 1;
-        if (c >= 0xE0) cp = c & 0x0F, n = 3;
-        for (std::size_t k = 1; k < n; ++k)
-            cp = cp << 6 | (utf8[i + k] & 0x3F);
-        utf16 += static_cast<char>(cp & 0xFF);
-        utf16 += static_cast<char>(cp >> 8);
-        i += n;
+    for (char16_t unit : text) {
+        utf16 += static_cast<char>(unit & 0xFF);
+        utf16 += static_cast<char>(unit >> 8);
     }
     Timing t = read_text(utf16, "u16.TextGrid");
     ASSERT_EQ(t.segments.size(), 1u);
     EXPECT_EQ(t.segments[0].label, "太");
     EXPECT_EQ(t.segments[0].end, kTicksPerSecond / 2);
+}
+
+TEST(Textgrid, ReadsBigEndianUtf16WithSurrogatePairs) {
+    // U+2A6A5 (CJK extension B) is two UTF-16 units; the label is its four UTF-8 bytes.
+    const std::u16string text = u"File type = \"ooTextFile\"\nObject class = \"TextGrid\"\n\n0\n"
+                                u"0.5\n<exists>\n1\n\"IntervalTier\"\n\"syl\"\n0\n0.5\n1\n0\n"
+                                u"0.5\n\"\U0002A6A5\"\n";
+    std::string utf16 = "\xFE\xFF";
+    for (char16_t unit : text) {
+        utf16 += static_cast<char>(unit >> 8);
+        utf16 += static_cast<char>(unit & 0xFF);
+    }
+    Timing t = read_text(utf16, "u16be.TextGrid");
+    ASSERT_EQ(t.segments.size(), 1u);
+    EXPECT_EQ(t.segments[0].label, "\xF0\xAA\x9A\xA5");
 }
 
 TEST(Htk, FullContextLabelsStandForTheirPhone) {
