@@ -165,14 +165,26 @@ elseif(CASE STREQUAL "model-roundtrip")
   fapgen(model)
   expect_rc(0 model)
   file(WRITE ${WORK}/model.toml "${out}")
-  # The TOML layout: these tables, in this order.
-  string(REGEX MATCHALL "\n\\[[a-z0-9.]+\\]" tables "${out}")
+  # The TOML layout: the shared and head tables in this order, then the lips' (a target table
+  # per viseme, a dominance table per phone class and group, the rules, the syllable split).
+  string(REGEX MATCHALL "\n\\[[a-z0-9._]+\\]" tables "${out}")
   string(REPLACE "\n" "" tables "${tables}")
+  list(SUBLIST tables 0 10 head_tables)
   set(expected_tables [timing] [annotation] [rng] [head] [head.point1] [head.point2]
                       [head.point3] [head.point4] [head.random] [head.blend])
-  if(NOT tables STREQUAL expected_tables)
-    message(FATAL_ERROR "fapgen model printed the tables ${tables}")
+  list(FILTER tables INCLUDE REGEX "^\\[lips")
+  list(LENGTH tables lip_tables)
+  if(NOT head_tables STREQUAL expected_tables OR NOT lip_tables EQUAL 58)
+    message(FATAL_ERROR "fapgen model printed the tables ${head_tables} and ${lip_tables} lips "
+                        "tables")
   endif()
+  foreach(lips_table [lips.targets.aa] [lips.dominance.bilabial.opening] [lips.closure]
+                     [lips.split])
+    string(FIND "${out}" "\n${lips_table}\n" at)
+    if(at EQUAL -1)
+      message(FATAL_ERROR "fapgen model printed no ${lips_table}")
+    endif()
+  endforeach()
   file(MAKE_DIRECTORY ${WORK}/default ${WORK}/from-model)
   synth_to(${WORK}/default/v.fap --pw ${PW} --timing ${TIMING})
   synth_to(${WORK}/from-model/v.fap --pw ${PW} --timing ${TIMING} --model ${WORK}/model.toml)

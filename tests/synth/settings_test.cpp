@@ -67,6 +67,49 @@ ModelSettings changed_settings() {
     s.random_avg = 0.01;
     s.blend_slope_limit = 0.75;
     s.blend_peak_margin = 0.05;
+    // The lips: every number moved, the relations kept (long frames >= frames, the
+    // triphthong's shares adding up to 1, min scale <= max scale).
+    for (lips::LipTargets& t : s.lips.targets) {
+        t.open_jaw += 3;
+        t.lower_t_midlip -= 2;
+        t.raise_b_midlip += 5;
+        t.stretch_cornerlip += 1;
+        t.raise_cornerlip += 4;
+        t.push_b_lip -= 6;
+        t.push_t_lip += 7;
+    }
+    for (lips::ClassDominance& c : s.lips.dominance)
+        for (lips::Dominance& d : c) {
+            d.alpha *= 1.5;
+            d.theta_before += 1;
+            d.theta_after += 2;
+        }
+    s.lips.dominance_exponent = 1.5;
+    s.lips.window = 250 * kTicksPerMillisecond;
+    s.lips.closure_margin = 25;
+    s.lips.closure_frames = 2;
+    s.lips.long_closure_frames = 3;
+    s.lips.long_closure_min = 75 * kTicksPerMillisecond;
+    s.lips.final_closure_hold_frames = 2;
+    s.lips.labiodental_push_b_max = -90;
+    s.lips.closed_pause_min_frames = 4;
+    s.lips.lead_frames = 0.5;
+    s.lips.outer_lower_lip_share = 0.6;
+    lips::SyllableSplitSettings& x = s.syllable_split;
+    for (double* ms : {&x.unaspirated_stop_ms, &x.aspirated_stop_ms, &x.nasal_ms, &x.lateral_ms,
+                       &x.fricative_ms, &x.retroflex_r_ms, &x.unaspirated_affricate_ms,
+                       &x.aspirated_affricate_ms, &x.glide_ms, &x.labialisation_ms})
+        *ms += 5;
+    x.reference_syllable_ms = 200;
+    x.min_scale = 0.5;
+    x.max_scale = 1.5;
+    x.max_initial_share = 0.35;
+    x.bilabial_min_frames = 2;
+    x.coda_share = 0.3;
+    x.stop_coda_share = 0.25;
+    x.medial_share = 0.2;
+    x.diphthong_first_share = 0.55;
+    x.triphthong_shares = {0.3, 0.5, 0.2};
     return s;
 }
 
@@ -75,9 +118,20 @@ TEST(Settings, FileHasTheTomlLayout) {
     std::vector<std::string> tables;
     for (std::size_t at = file.find("\n["); at != std::string::npos; at = file.find("\n[", at + 1))
         tables.push_back(file.substr(at + 1, file.find('\n', at + 1) - at - 1));
-    EXPECT_EQ(tables, (std::vector<std::string>{"[timing]", "[annotation]", "[rng]", "[head]",
-                                                "[head.point1]", "[head.point2]", "[head.point3]",
-                                                "[head.point4]", "[head.random]", "[head.blend]"}));
+    std::vector<std::string> expected{
+        "[timing]",      "[annotation]",  "[rng]",         "[head]",        "[head.point1]",
+        "[head.point2]", "[head.point3]", "[head.point4]", "[head.random]", "[head.blend]"};
+    for (std::string v :
+         {"sil", "pbm", "fv", "th", "td", "kg", "ch", "sz", "nl", "r", "aa", "e", "i", "o", "u"})
+        expected.push_back("[lips.targets." + v + "]");
+    expected.push_back("[lips.dominance]");
+    for (std::string c : {"pause", "vowel", "rounded", "bilabial", "labiodental", "postalveolar",
+                          "sibilant", "tongue", "glottal"})
+        for (std::string g : {"opening", "width", "protrusion", "corners"})
+            expected.push_back("[lips.dominance." + c + "." + g + "]");
+    for (std::string t : {"closure", "labiodental", "pause", "lead", "outer_lower_lip", "split"})
+        expected.push_back("[lips." + t + "]");
+    EXPECT_EQ(tables, expected);
     for (std::string line :
          {"\nnominal_syllable = 0.2 ",
           "\nstress_lexicon = [\"最\", \"極\", \"极\", \"很\", \"非常\"] ", "\nseed = 1 ",
@@ -173,7 +227,9 @@ TEST(Settings, TableRowsAreComplete) {
         EXPECT_EQ(check_setting_value(row, row.get(ModelSettings{})), std::nullopt) << row.key();
         EXPECT_EQ(find_setting(row.key()), &row);
     }
-    EXPECT_EQ(keys.size(), 1u + 1 + 1 + 4 + 4 * 5 + 3 + 2); // every member of ModelSettings
+    // Every member of ModelSettings: the head's, then the lips' targets (15 visemes x 7),
+    // dominance (exponent, window; 9 classes x 4 groups x 3), rules (9) and split (22).
+    EXPECT_EQ(keys.size(), 1u + 1 + 1 + 4 + 4 * 5 + 3 + 2 + 15 * 7 + 2 + 9 * 4 * 3 + 9 + 22);
     EXPECT_TRUE(is_setting_table("head"));
     EXPECT_TRUE(is_setting_table("head.point4"));
     EXPECT_FALSE(is_setting_table("head.point5"));
@@ -274,7 +330,9 @@ TEST(Settings, RedefinedTablesAtTheSecond) {
 TEST(Settings, UnknownTablesAndKeysAtTheKey) {
     expect_problem("[head.point5]\namp_min = 0.1\n", "unknown-setting", 1, 7,
                    "found [head.point5]; did you mean [head.point");
-    expect_problem("[lips]\n", "unknown-setting", 1, 2, "the tables are [timing], ");
+    expect_problem("[eyes]\n", "unknown-setting", 1, 2, "the tables are [timing], ");
+    expect_problem("[lips.targets.ah]\nopen_jaw = 1\n", "unknown-setting", 1, 15,
+                   "found [lips.targets.ah]; did you mean [lips.targets.");
     expect_problem("[head.blend]\nslope_limt = 0.5\n", "unknown-setting", 2, 1,
                    "found 'head.blend.slope_limt'; did you mean 'head.blend.slope_limit'?");
     expect_problem("[head]\ngain = 3\n", "unknown-setting", 2, 1,
@@ -350,6 +408,39 @@ TEST(Settings, ConflictsAtAKeyTheFileSets) {
     // A key after [rng] is rng's.
     expect_problem("[rng]\nseed = 2\nhead.point2.arousal = 0\n", "unknown-setting", 3, 1,
                    "found [rng.head]");
+}
+
+TEST(Settings, LipSettingsAreReadAndCheckedAtTheirPlace) {
+    ModelSettings s = read_model_text("[lips.targets.aa]\nopen_jaw = 200\n"
+                                      "[lips.dominance.bilabial.opening]\nalpha = 4\n"
+                                      "[lips.closure]\nmargin = 30\nlong_min = 80\n"
+                                      "[lips.split]\nnasal_ms = 75\n",
+                                      "m.toml");
+    ModelSettings expected;
+    expected.lips.targets[static_cast<std::size_t>(lips::Viseme::aa)].open_jaw = 200;
+    expected.lips.dominance[static_cast<std::size_t>(lips::PhoneClass::bilabial)][0].alpha = 4;
+    expected.lips.closure_margin = 30;
+    expected.lips.long_closure_min = 80 * kTicksPerMillisecond;
+    expected.syllable_split.nasal_ms = 75;
+    EXPECT_EQ(s, expected);
+    // A bad value, at the value; a whole number where one is needed.
+    expect_problem("[lips.targets.aa]\nopen_jaw = 5000\n", "setting-range", 2, 12,
+                   "expected lips.targets.aa.open_jaw in [-1000, 1000] MNS");
+    expect_problem("[lips.dominance.vowel.width]\nalpha = 0\n", "setting-range", 2, 9,
+                   "expected lips.dominance.vowel.width.alpha in (0, 1000]");
+    expect_problem("[lips.closure]\nframes = 1.5\n", "setting-type", 2, 10,
+                   "expected a whole number");
+    expect_problem("[lips.lead]\nframes = 2\n", "setting-range", 2, 10,
+                   "expected lips.lead.frames in [0, 1] frames");
+    // Relations: at the key the file sets, against a default or within the file.
+    expect_problem("[lips.closure]\nframes = 3\n", "setting-conflict", 2, 1,
+                   "expected lips.closure.long_frames >= lips.closure.frames, found 2 < 3");
+    expect_problem("[lips.closure]\nlong_frames = 1\nframes = 2\n", "setting-conflict", 2, 1,
+                   "found 1 < 2");
+    expect_problem("[lips.split]\n\ntriphthong_medial_share = 0.5\n", "setting-conflict", 3, 1,
+                   "expected the triphthong shares to add up to 1, found 1.25");
+    expect_problem("[lips.split]\nmin_scale = 2\n", "setting-conflict", 2, 1,
+                   "expected lips.split.min_scale <= lips.split.max_scale, found 2 > 1.2");
 }
 
 TEST(Settings, ConflictsTheFileHasNoPartInAtItsFirstLine) {

@@ -649,10 +649,13 @@ private:
 
 std::string format_model_file(const ModelSettings& settings) {
     std::string out =
-        "# The head-movement model of Zhang, Wu, Meng and Cai, as fapgen uses it (TOML).\n"
-        "# Edit a copy and pass it with --model FILE; every key is optional.\n"
-        "# Sources: the paper's tables, or fapgen's decision where it is silent; ranges in "
-        "docs/model.md.\n";
+        "# fapgen's model (TOML): the head-movement model of Zhang, Wu, Meng and Cai under "
+        "[head],\n"
+        "# the lip layer under [lips]. Edit a copy and pass it with --model FILE; every key is "
+        "optional.\n"
+        "# Sources: the paper's tables, published measures, or fapgen's decision where they are "
+        "silent;\n"
+        "# ranges in docs/model.md and docs/lips.md.\n";
     const std::vector<SettingInfo>& rows = setting_table();
     for (std::size_t first = 0; first < rows.size();) {
         std::size_t last = first;

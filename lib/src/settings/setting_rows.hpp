@@ -65,5 +65,12 @@ void head_settings(SettingRows& rows);                          // [head]
 void head_point_settings(SettingRows& rows, std::size_t point); // [head.point1] ... [head.point4]
 void head_random_settings(SettingRows& rows);                   // [head.random]
 void head_blend_settings(SettingRows& rows);                    // [head.blend]
+void lips_target_settings(SettingRows& rows, std::size_t viseme); // [lips.targets.<viseme>]
+void lips_dominance_settings(SettingRows& rows);                  // [lips.dominance]
+// [lips.dominance.<class>.<group>]
+void lips_class_dominance_settings(SettingRows& rows, std::size_t phone_class, std::size_t group);
+// [lips.closure], [lips.labiodental], [lips.pause], [lips.lead], [lips.outer_lower_lip]
+void lips_rule_settings(SettingRows& rows);
+void lips_split_settings(SettingRows& rows); // [lips.split]
 
 } // namespace fapgen::synth::settings

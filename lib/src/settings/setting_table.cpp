@@ -30,6 +30,14 @@ std::vector<SettingInfo> build_setting_table() {
         head_point_settings(rows, point);
     head_random_settings(rows);
     head_blend_settings(rows);
+    for (std::size_t v = 0; v < lips::kVisemeCount; ++v)
+        lips_target_settings(rows, v);
+    lips_dominance_settings(rows);
+    for (std::size_t c = 0; c < lips::kPhoneClassCount; ++c)
+        for (std::size_t g = 0; g < lips::kLipGroupCount; ++g)
+            lips_class_dominance_settings(rows, c, g);
+    lips_rule_settings(rows);
+    lips_split_settings(rows);
     return rows;
 }
 
@@ -182,6 +190,31 @@ std::optional<SettingProblem> check_settings(const ModelSettings& s) {
                                    "found {} (head.random reaches {:.0f} AU)",
                                    kMaxAu, s.gain_au_per_face_height,
                                    extreme_au(s.random_amp_max, s.random_avg)));
+    // The lip layer's relations between settings.
+    if (s.lips.long_closure_frames < s.lips.closure_frames)
+        return problem({"lips.closure.long_frames", "lips.closure.frames"},
+                       fmt::format("expected lips.closure.long_frames >= lips.closure.frames, "
+                                   "found {} < {}",
+                                   s.lips.long_closure_frames, s.lips.closure_frames));
+    const lips::SyllableSplitSettings& split = s.syllable_split;
+    if (split.max_scale < split.min_scale)
+        return problem({"lips.split.max_scale", "lips.split.min_scale"},
+                       fmt::format("expected lips.split.min_scale <= lips.split.max_scale, found "
+                                   "{} > {}",
+                                   split.min_scale, split.max_scale));
+    const double triphthong =
+        split.triphthong_shares[0] + split.triphthong_shares[1] + split.triphthong_shares[2];
+    if (std::abs(triphthong - 1) > 1e-9)
+        return problem(
+            {"lips.split.triphthong_offglide_share", "lips.split.triphthong_nucleus_share",
+             "lips.split.triphthong_medial_share"},
+            fmt::format("expected the triphthong shares to add up to 1, found {}", triphthong));
+    // Anything else the lip layer refuses (its own names, under [lips]).
+    if (auto message = lips::check_lip_settings(s.lips)) {
+        std::string key = message->substr(0, message->find(' ', 9));
+        key = key.size() > 9 ? "lips." + key.substr(9) : "lips";
+        return problem({key}, *message);
+    }
     return std::nullopt;
 }
 
