@@ -1,6 +1,7 @@
 add_executable(synth_tests
   annotation_test.cpp
   audacity_test.cpp
+  lip_analysis_test.cpp
   model_test.cpp
   pipeline_test.cpp
   statistics_test.cpp)

@@ -1,9 +1,15 @@
 // The paper's Section 4 as a measurement: per PW, the amplitude, average position and peak
-// point of head_pitch, and Table 3- and Table 4-like summaries (`fapgen analyze`).
+// point of head_pitch, and Table 3- and Table 4-like summaries (`fapgen analyze`); and the lips
+// measured against the phones: per syllable its visemes, its mouth opening and whether its
+// bilabials close, and whether the long pauses close the mouth (docs/analyze.md, "Lips").
 #pragma once
 
+#include "fapgen/fap/stream.hpp"
 #include "fapgen/synth/head/head.hpp"
+#include "fapgen/synth/lips/phone_sets.hpp"
+#include "fapgen/synth/lips/visemes.hpp"
 #include "fapgen/synth/model.hpp"
+#include "fapgen/synth/utterance.hpp"
 
 #include <array>
 #include <cstdint>
@@ -58,5 +64,94 @@ struct StreamAnalysis {
 StreamAnalysis analyze_head(const std::vector<TimedWord>& words,
                             const std::vector<std::optional<double>>& head_pitch, FrameClock clock,
                             const ModelSettings& settings, Language language);
+
+// ------------------------------------------------------------------------------------- lips
+
+// What one frame of a stream shows of the mouth: the three FAPs of the opening and FAP 1's
+// dominant viseme, all analyze_lips keeps of a frame.
+struct MouthFrame {
+    bool lips = false; // animates FAP 3, 4 or 5 (a FAP masked off counts as 0, the neutral)
+    double open_jaw = 0, lower_t_midlip = 0, raise_b_midlip = 0; // FAPs 3, 4, 5, MNS units
+    // FAP 1's dominant viseme: select1 when blend >= 32 (at least half of it shown), else
+    // select2; nullopt when the frame does not animate FAP 1 or that select is not 0-14.
+    std::optional<lips::Viseme> viseme;
+
+    // Inner-lip opening, MNS: FAP 3 - FAP 4 - FAP 5. 0 is the neutral mouth (lips in
+    // contact), positive open, negative pressed; the bilabial closure rule is
+    // opening <= -closure_margin.
+    double opening() const { return open_jaw - lower_t_midlip - raise_b_midlip; }
+    bool any() const { return lips || viseme.has_value(); }
+};
+
+// The mouth of a stream frame.
+MouthFrame mouth_frame(const fap::Frame& frame);
+
+// A viseme the phones ask for, over its time.
+struct VisemeSpan {
+    lips::Viseme viseme = lips::Viseme::sil;
+    Interval time;
+};
+
+// A p, b or m and whether the stream closes the lips for it.
+struct BilabialMeasure {
+    std::string phone; // the phone's label
+    Interval time;
+    // The frames searched: from 1 + lead frames before the phone's start to its end, inclusive.
+    std::int64_t first_frame = 0, last_frame = -1;
+    bool closed = false;
+    std::int64_t closed_frame = -1; // the first closing frame, when closed
+};
+
+struct SyllableLips {
+    std::size_t word_index = 0;         // the PW, from 0
+    std::size_t syllable = 0;           // within the PW, from 0
+    std::size_t utterance_syllable = 0; // over the utterance, from 0
+    Interval time;
+    std::vector<VisemeSpan> visemes; // what its phones show, touching repeats merged
+    // The frames that show it: those whose shown time (k + lead) / fps lies in it, else the
+    // one nearest its middle.
+    std::int64_t first_frame = 0, last_frame = -1;
+    std::size_t lip_frames = 0;    // of those, how many animate FAPs 3-5
+    std::optional<double> opening; // max opening over them (MNS), when lip_frames > 0
+    std::int64_t opening_frame = -1;
+    std::vector<lips::Viseme> shown; // FAP 1's dominant visemes over them, repeats merged
+    std::vector<BilabialMeasure> bilabials;
+    bool bilabials_closed() const {
+        for (const BilabialMeasure& b : bilabials)
+            if (!b.closed) return false;
+        return true;
+    }
+};
+
+// A pause the lip rules close: at least closed_pause_min_frames frames show it.
+struct PauseLips {
+    Interval time;
+    std::int64_t first_frame = 0, last_frame = -1; // a final pause runs to the last frame
+    std::optional<std::size_t> after, before;      // the syllables around it (utterance index)
+    bool measured = false;                         // some frame of it animates the lips or FAP 1
+    std::int64_t middle_frame = -1;                // the middle one of those frames
+    bool closed = false;                // opening <= 0, or a dominant viseme sil or pbm there
+    std::optional<double> opening;      // at the middle frame, when it animates FAPs 3-5
+    std::optional<lips::Viseme> viseme; // at the middle frame, when it animates FAP 1
+};
+
+struct LipAnalysis {
+    lips::PhoneSet phone_set = lips::PhoneSet::jyutping;
+    std::size_t lip_frames = 0, viseme_frames = 0; // frames animating FAPs 3-5, FAP 1
+    double closure_margin = 0;
+    std::vector<SyllableLips> syllables; // in utterance order
+    std::vector<PauseLips> pauses;
+    std::size_t bilabials = 0, bilabials_closed = 0;
+    std::size_t pauses_measured = 0, pauses_closed = 0;
+    bool animated() const { return lip_frames + viseme_frames > 0; }
+};
+
+// Measures the lips of a stream against the utterance's phones, read through `set`'s tables
+// as the lip layer reads them (mouth_shapes; unknown phones warn to `warnings`). `mouth[k]` is
+// frame k of the stream; frames past its end count as not animated. Frame k shows the phones'
+// time (k + settings.lips.lead_frames) / fps, as the lip layer leads the sound.
+LipAnalysis analyze_lips(const Utterance& utterance, const std::vector<MouthFrame>& mouth,
+                         FrameClock clock, const ModelSettings& settings, lips::PhoneSet set,
+                         const DiagnosticSink& warnings = {});
 
 } // namespace fapgen::synth
