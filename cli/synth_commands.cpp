@@ -334,9 +334,229 @@ std::string syllable_text(const TimedWord& w, std::optional<std::size_t> i) {
     return i ? w.word.syllables[*i].text : std::string("(pause)");
 }
 
+// ----------------------------------------------------------------------------- analyze: lips
+
+std::string seconds_text(Interval t) {
+    return fmt::format("{:.3f}-{:.3f}", static_cast<double>(t.start) / kTicksPerSecond,
+                       static_cast<double>(t.end) / kTicksPerSecond);
+}
+
+std::string visemes_text(const std::vector<VisemeSpan>& spans) {
+    std::string out;
+    for (const VisemeSpan& v : spans)
+        out += fmt::format("{}{} {}", out.empty() ? "" : ", ", lips::viseme_info(v.viseme).key,
+                           seconds_text(v.time));
+    return out;
+}
+
+std::string shown_text(const std::vector<lips::Viseme>& shown) {
+    std::string out;
+    for (lips::Viseme v : shown)
+        out += (out.empty() ? "" : " ") + std::string(lips::viseme_info(v).key);
+    return out.empty() ? "-" : out;
+}
+
+std::string lips_syllable_name(const std::vector<TimedWord>& words, const SyllableLips& s) {
+    return fmt::format("{} (PW {}, syllable {})",
+                       words[s.word_index].word.syllables[s.syllable].text, s.word_index + 1,
+                       s.syllable + 1);
+}
+
+std::string pause_name(const std::vector<TimedWord>& words, const LipAnalysis& a,
+                       const PauseLips& p) {
+    auto text = [&](std::size_t i) {
+        const SyllableLips& s = a.syllables[i];
+        return words[s.word_index].word.syllables[s.syllable].text;
+    };
+    std::string out = fmt::format("pause {} s", seconds_text(p.time));
+    if (p.after && p.before)
+        out += fmt::format(" (after {}, before {})", text(*p.after), text(*p.before));
+    else if (p.after)
+        out += fmt::format(" (after {})", text(*p.after));
+    else if (p.before)
+        out += fmt::format(" (before {})", text(*p.before));
+    return out;
+}
+
+std::string pause_mouth_text(const PauseLips& p) {
+    std::string out = fmt::format("frame {}", p.middle_frame);
+    if (p.opening) out += fmt::format(", opening {:.0f}", *p.opening);
+    if (p.viseme) out += fmt::format(", viseme {}", lips::viseme_info(*p.viseme).key);
+    return out;
+}
+
+void print_lips_text(const std::vector<TimedWord>& words, const LipAnalysis& a) {
+    const bool openings = a.lip_frames > 0, visemes = a.viseme_frames > 0;
+    fmt::print("\nLips: {} frames animate FAPs 3-5, {} FAP 1; phones read as {}\n", a.lip_frames,
+               a.viseme_frames, lips::phone_set_info(a.phone_set).key);
+    if (openings)
+        fmt::print("Opening: max over the syllable's frames of FAP 3 - FAP 4 - FAP 5 (MNS units; "
+                   "0: lips in contact)\n");
+    fmt::print("A bilabial closes where FAP 4 + FAP 5 >= FAP 3 + {}{}, from 1 + lead frames "
+               "before it to its end\n\n",
+               a.closure_margin, visemes ? " or FAP 1 shows pbm" : "");
+    // The opening column for lip FAPs, the visemes shown for FAP 1, whichever the stream has.
+    auto row = [&](auto pw, const std::string& syllable, const std::string& time,
+                   const std::string& opening, const std::string& bilabial,
+                   const std::string& shown, const std::string& asked) {
+        std::string line = fmt::format("{:>4} {:<10} {:<11}", pw, syllable, time);
+        if (openings) line += fmt::format(" {:>7}", opening);
+        line += fmt::format("  {:<8}  ", bilabial);
+        if (visemes) line += shown + " / ";
+        fmt::print("{}{}\n", line, asked);
+    };
+    row("PW", "syllable", "time", "opening", "bilabial", "FAP 1 shows", "visemes");
+    for (const SyllableLips& s : a.syllables)
+        row(s.word_index + 1, words[s.word_index].word.syllables[s.syllable].text,
+            seconds_text(s.time), s.opening ? fmt::format("{:.0f}", *s.opening) : "-",
+            s.bilabials.empty()    ? "-"
+            : s.bilabials_closed() ? "yes"
+                                   : "NO",
+            shown_text(s.shown), visemes_text(s.visemes));
+    fmt::print("\nBilabials closed: {} of {}\n", a.bilabials_closed, a.bilabials);
+    fmt::print("Pauses with the mouth closed: {} of {}\n", a.pauses_closed, a.pauses_measured);
+    for (const SyllableLips& s : a.syllables)
+        for (const BilabialMeasure& b : s.bilabials)
+            if (!b.closed)
+                fmt::print("  bilabial not closed: {} {} at {} s (frames {}-{})\n",
+                           lips_syllable_name(words, s), b.phone, seconds_text(b.time),
+                           b.first_frame, b.last_frame);
+    for (const PauseLips& p : a.pauses)
+        if (p.measured && !p.closed)
+            fmt::print("  mouth open in the {} at its middle {}\n", pause_name(words, a, p),
+                       pause_mouth_text(p));
+}
+
+void lips_json(JsonWriter& j, const std::vector<TimedWord>& words, const LipAnalysis& a) {
+    auto seconds = [](Ticks t) { return static_cast<double>(t) / kTicksPerSecond; };
+    auto viseme = [&](lips::Viseme v) { j.value(lips::viseme_info(v).key); };
+    j.begin_object();
+    j.key("phone_set").value(lips::phone_set_info(a.phone_set).key);
+    j.key("lip_frames").value(a.lip_frames);
+    j.key("viseme_frames").value(a.viseme_frames);
+    j.key("closure_margin").value(a.closure_margin);
+    j.key("syllables").begin_array();
+    for (const SyllableLips& s : a.syllables) {
+        j.begin_object();
+        j.key("word").value(s.word_index + 1);
+        j.key("syllable").value(s.syllable + 1);
+        j.key("text").value(words[s.word_index].word.syllables[s.syllable].text);
+        j.key("start").value(seconds(s.time.start));
+        j.key("end").value(seconds(s.time.end));
+        j.key("visemes").begin_array();
+        for (const VisemeSpan& v : s.visemes) {
+            j.begin_object();
+            j.key("viseme");
+            viseme(v.viseme);
+            j.key("start").value(seconds(v.time.start));
+            j.key("end").value(seconds(v.time.end));
+            j.end_object();
+        }
+        j.end_array();
+        j.key("first_frame").value(s.first_frame);
+        j.key("last_frame").value(s.last_frame);
+        j.key("opening");
+        if (s.opening)
+            j.value(*s.opening);
+        else
+            j.null();
+        j.key("opening_frame");
+        if (s.opening)
+            j.value(s.opening_frame);
+        else
+            j.null();
+        j.key("shown").begin_array();
+        for (lips::Viseme v : s.shown)
+            viseme(v);
+        j.end_array();
+        j.key("bilabials").begin_array();
+        for (const BilabialMeasure& b : s.bilabials) {
+            j.begin_object();
+            j.key("phone").value(b.phone);
+            j.key("start").value(seconds(b.time.start));
+            j.key("end").value(seconds(b.time.end));
+            j.key("first_frame").value(b.first_frame);
+            j.key("last_frame").value(b.last_frame);
+            j.key("closed").value(b.closed);
+            j.key("closed_frame");
+            if (b.closed)
+                j.value(b.closed_frame);
+            else
+                j.null();
+            j.end_object();
+        }
+        j.end_array();
+        j.end_object();
+    }
+    j.end_array();
+    j.key("pauses").begin_array();
+    for (const PauseLips& p : a.pauses) {
+        j.begin_object();
+        j.key("start").value(seconds(p.time.start));
+        j.key("end").value(seconds(p.time.end));
+        j.key("first_frame").value(p.first_frame);
+        j.key("last_frame").value(p.last_frame);
+        for (auto [name, syllable] : {std::pair{"after", p.after}, std::pair{"before", p.before}}) {
+            j.key(name);
+            if (syllable) {
+                const SyllableLips& s = a.syllables[*syllable];
+                j.value(words[s.word_index].word.syllables[s.syllable].text);
+            } else {
+                j.null();
+            }
+        }
+        j.key("measured").value(p.measured);
+        if (p.measured) {
+            j.key("middle_frame").value(p.middle_frame);
+            j.key("opening");
+            if (p.opening)
+                j.value(*p.opening);
+            else
+                j.null();
+            j.key("viseme");
+            if (p.viseme)
+                viseme(*p.viseme);
+            else
+                j.null();
+            j.key("closed").value(p.closed);
+        }
+        j.end_object();
+    }
+    j.end_array();
+    j.key("bilabials").value(a.bilabials);
+    j.key("bilabials_closed").value(a.bilabials_closed);
+    j.key("pauses_measured").value(a.pauses_measured);
+    j.key("pauses_closed").value(a.pauses_closed);
+    j.key("flags").begin_array();
+    for (const SyllableLips& s : a.syllables)
+        for (const BilabialMeasure& b : s.bilabials)
+            if (!b.closed) {
+                j.begin_object();
+                j.key("kind").value("bilabial-open");
+                j.key("word").value(s.word_index + 1);
+                j.key("syllable").value(s.syllable + 1);
+                j.key("text").value(words[s.word_index].word.syllables[s.syllable].text);
+                j.key("phone").value(b.phone);
+                j.key("start").value(seconds(b.time.start));
+                j.key("end").value(seconds(b.time.end));
+                j.end_object();
+            }
+    for (const PauseLips& p : a.pauses)
+        if (p.measured && !p.closed) {
+            j.begin_object();
+            j.key("kind").value("pause-open");
+            j.key("start").value(seconds(p.time.start));
+            j.key("end").value(seconds(p.time.end));
+            j.key("middle_frame").value(p.middle_frame);
+            j.end_object();
+        }
+    j.end_array();
+    j.end_object();
+}
+
 void print_analysis_text(const std::string& stream, const fap::Header& header,
-                         const std::vector<TimedWord>& words, const StreamAnalysis& a,
-                         double gain) {
+                         const std::vector<TimedWord>& words, const StreamAnalysis& a, double gain,
+                         const LipAnalysis& lip) {
     fmt::print("{}: {} prosodic words, {} frames at {} fps; positions in face heights "
                "(head_pitch / {}), downward positive\n\n",
                stream, words.size(), header.frame_count, header.frame_rate, gain);
@@ -379,11 +599,12 @@ void print_analysis_text(const std::string& stream, const fap::Header& header,
                total);
     fmt::print("Largest frame step: {} AU at frame {}; bound from the nods: {:.1f} AU\n",
                a.max_step_au, a.max_step_frame, a.step_bound_au);
+    if (lip.animated()) print_lips_text(words, lip);
 }
 
 void print_analysis_json(const std::string& stream, const fap::Header& header,
-                         const std::vector<TimedWord>& words, const StreamAnalysis& a,
-                         double gain) {
+                         const std::vector<TimedWord>& words, const StreamAnalysis& a, double gain,
+                         const LipAnalysis& lip) {
     auto seconds = [](Ticks t) { return static_cast<double>(t) / kTicksPerSecond; };
     JsonWriter j;
     j.begin_object();
@@ -456,6 +677,10 @@ void print_analysis_json(const std::string& stream, const fap::Header& header,
     j.key("max_step_au").value(a.max_step_au);
     j.key("max_step_frame").value(a.max_step_frame);
     j.key("step_bound_au").value(a.step_bound_au);
+    if (lip.animated()) {
+        j.key("lips");
+        lips_json(j, words, lip);
+    }
     j.end_object();
     std::cout << j.str();
 }
@@ -466,7 +691,10 @@ int run_analyze_command(const std::vector<std::string>& args) {
                    "speaker (docs/analyze.md): per prosodic word its (P,A), the amplitude (max - "
                    "min) and average of head_pitch in face heights, the peak point (frame of "
                    "the lowest head position), the syllable it falls on and what that syllable "
-                   "is; then summaries by (P,A) (Table 3) and of where the peaks fell (Table 4)."};
+                   "is; then summaries by (P,A) (Table 3) and of where the peaks fell (Table 4). "
+                   "When the stream moves the lips (FAPs 3-5 or FAP 1), then per syllable the "
+                   "visemes its phones ask for, the mouth opening the stream shows and whether "
+                   "its bilabials close, and whether the long pauses close the mouth."};
     UtteranceOptions uo;
     std::string stream_path, format_text;
     uo.add(cl);
@@ -494,25 +722,35 @@ int run_analyze_command(const std::vector<std::string>& args) {
             throw error_at(
                 {stream_input.display_name(), 1, 1}, "", 1, "fractional-fps",
                 fmt::format("expected a whole number of frames per second, found {}", rate));
-        // Grown as frames arrive: the header's count alone is no reason to allocate.
+        Utterance utterance = read_utterance(uo, *language, settings, static_cast<int>(rate));
+        FrameClock clock{static_cast<int>(rate)};
+        // Grown as frames arrive: the header's count alone is no reason to allocate. The mouth
+        // is kept for the frames that show the utterance only.
+        const std::int64_t mouth_limit = clock.frames_to_show(utterance.end);
         std::vector<std::optional<double>> head_pitch;
+        std::vector<MouthFrame> mouth;
         while (auto frame = reader.next()) {
             if (frame->index < 0) continue;
             auto k = static_cast<std::size_t>(frame->index);
             if (k >= head_pitch.size()) head_pitch.resize(k + 1);
             if (frame->mask.test(fap::kHeadPitchFap))
                 head_pitch[k] = frame->value(fap::kHeadPitchFap);
+            if (frame->index < mouth_limit) {
+                if (k >= mouth.size()) mouth.resize(k + 1);
+                mouth[k] = mouth_frame(*frame);
+            }
         }
-        Utterance utterance = read_utterance(uo, *language, settings, static_cast<int>(rate));
-        FrameClock clock{static_cast<int>(rate)};
         StreamAnalysis analysis =
             analyze_head(utterance.words, head_pitch, clock, settings, *language);
+        LipAnalysis lip =
+            analyze_lips(utterance, mouth, clock, settings, lips::choose_phone_set(utterance),
+                         [](const Diagnostic& d) { fmt::print(stderr, "{}\n", d); });
         if (*format == ReportFormat::json)
             print_analysis_json(stream_input.display_name(), header, utterance.words, analysis,
-                                settings.gain_au_per_face_height);
+                                settings.gain_au_per_face_height, lip);
         else
             print_analysis_text(stream_input.display_name(), header, utterance.words, analysis,
-                                settings.gain_au_per_face_height);
+                                settings.gain_au_per_face_height, lip);
     } catch (const Error& e) {
         fmt::print(stderr, "{}\n", e.diagnostic());
         return kExitFailed;
