@@ -303,6 +303,18 @@ elseif(CASE STREQUAL "analyze-lips")
     expect_in("${out}" "Bilabials closed: 6 of 6" "Pauses with the mouth closed: 4 of 4"
               "FAP 1 shows")
   endforeach()
+  # At other frame rates too (fewer frames per pause at 10 fps, so fewer pauses to close).
+  foreach(fps 10 100)
+    synth_to(${WORK}/v${fps}.fap --pw ${PW} --timing ${TIMING} --fps ${fps})
+    fapgen(analyze ${WORK}/v${fps}.fap --pw ${PW} --timing ${TIMING} --format json)
+    string(JSON closed GET "${out}" lips bilabials_closed)
+    string(JSON pauses GET "${out}" lips pauses_measured)
+    string(JSON pauses_closed GET "${out}" lips pauses_closed)
+    if(NOT closed EQUAL 6 OR NOT pauses_closed EQUAL pauses OR pauses LESS 2)
+      message(FATAL_ERROR "lips at ${fps} fps: ${closed} bilabials closed, ${pauses_closed} of "
+                          "${pauses} pauses")
+    endif()
+  endforeach()
   # Without lips, no lips section.
   synth_to(${WORK}/none.fap --pw ${PW} --timing ${TIMING} --lips none)
   fapgen(analyze ${WORK}/none.fap --pw ${PW} --timing ${TIMING})
