@@ -1,4 +1,4 @@
-# The Unihan readings table (lib/src/readings/): generated at build time from Debian's
+# The Unihan readings table (lib/src/utterance/readings/): generated at build time from Debian's
 # unicode-data file, compiled into the synth library, no run-time dependency on the file.
 #
 #   include(readings/readings.cmake)      # from lib/CMakeLists.txt
@@ -41,7 +41,7 @@ add_custom_command(
 
 # Adds the generated table, and the lookup unless the target's sources already have it (a glob).
 function(fapgen_add_readings target)
-  set(lookup "${CMAKE_CURRENT_FUNCTION_LIST_DIR}/../src/readings/readings.cpp")
+  set(lookup "${CMAKE_CURRENT_FUNCTION_LIST_DIR}/../src/utterance/readings/readings.cpp")
   cmake_path(NORMAL_PATH lookup)
   get_target_property(sources ${target} SOURCES)
   if(NOT lookup IN_LIST sources)

@@ -694,10 +694,10 @@ TEST(SplitSyllable, TheExampleSplitsIntoMappedPartsAndShapes) {
     u.phone_origin = {"romanisation"};
     std::size_t syllable = 0;
     for (const TimedSegment& s : timing.segments) {
-        u.end = std::max(u.end, s.end);
+        u.end = std::max(u.end, s.time.end);
         if (is_silence_label(s.label)) continue;
-        for (auto& part :
-             split_syllable_phones(s.label, Language::yue, {s.start, s.end}, FrameClock{25}))
+        for (auto& part : split_syllable_phones(s.label, Language::yue, {s.time.start, s.time.end},
+                                                FrameClock{25}))
             u.phones.push_back(part.time, Phone{part.value, s.where, syllable});
         ++syllable;
     }

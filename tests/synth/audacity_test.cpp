@@ -30,12 +30,12 @@ TEST(Audacity, ReadsSecondsExactlyAsTicks) {
                     "0.51\t0.7400001\tping4\n0.7400001\t0.75\n");
     EXPECT_EQ(t.format, "audacity");
     ASSERT_EQ(t.segments.size(), 4u);
-    EXPECT_EQ(t.segments[1].start, 3'000'000);
-    EXPECT_EQ(t.segments[1].end, 5'100'000);
+    EXPECT_EQ(t.segments[1].time.start, 3'000'000);
+    EXPECT_EQ(t.segments[1].time.end, 5'100'000);
     EXPECT_EQ(t.segments[1].label, "taai3");
     EXPECT_EQ(t.segments[1].where.line, 2u);
     EXPECT_EQ(t.segments[1].where.column, 19u); // the label's column
-    EXPECT_EQ(t.segments[2].end, 7'400'001);
+    EXPECT_EQ(t.segments[2].time.end, 7'400'001);
     EXPECT_EQ(t.segments[2].where.line, 4u);
     EXPECT_EQ(t.segments[3].label, "");
     EXPECT_TRUE(is_silence_label(t.segments[3].label));
@@ -44,7 +44,7 @@ TEST(Audacity, ReadsSecondsExactlyAsTicks) {
 TEST(Audacity, LabelsMayHoldSpacesAndLinesCrlf) {
     Timing t = read("0\t1.5\thello world\r\n");
     EXPECT_EQ(t.segments[0].label, "hello world");
-    EXPECT_EQ(t.segments[0].end, 15'000'000);
+    EXPECT_EQ(t.segments[0].time.end, 15'000'000);
 }
 
 TEST(Audacity, Detects) {

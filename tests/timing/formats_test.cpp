@@ -49,7 +49,7 @@ TEST_P(EachFormat, GivesTheSameSegmentsAsTheAudacityLabels) {
     } else {
         // Leading silence is implied by the first time; pauses are explicit.
         EXPECT_EQ(spans(t, false), spans(reference(), false));
-        EXPECT_EQ(t.segments.back().end, reference_to_last_syllable().back().end);
+        EXPECT_EQ(t.segments.back().time.end, reference_to_last_syllable().back().end);
     }
 }
 
@@ -102,7 +102,7 @@ TEST(Textgrid, ReadsUtf16AsPraatWritesIt) {
     Timing t = read_text(utf16, "u16.TextGrid");
     ASSERT_EQ(t.segments.size(), 1u);
     EXPECT_EQ(t.segments[0].label, "太");
-    EXPECT_EQ(t.segments[0].end, kTicksPerSecond / 2);
+    EXPECT_EQ(t.segments[0].time.end, kTicksPerSecond / 2);
 }
 
 TEST(Textgrid, ReadsBigEndianUtf16WithSurrogatePairs) {
@@ -150,7 +150,7 @@ TEST(Polly, VisemesOnlyGivePhonesAndPausesEndWords) {
     EXPECT_EQ(words.level, SegmentLevel::word);
     ASSERT_EQ(words.segments[0].phones.size(), 2u); // the visemes of the word, for the lips
     EXPECT_EQ(words.segments[0].phones[1].label, "a");
-    EXPECT_EQ(words.segments[0].phones[1].end, words.segments[0].end);
+    EXPECT_EQ(words.segments[0].phones[1].time.end, words.segments[0].time.end);
 }
 
 TEST(Polly, LastMarkWithoutSilenceEndsAfterTheMedianGap) {
@@ -158,7 +158,7 @@ TEST(Polly, LastMarkWithoutSilenceEndsAfterTheMedianGap) {
                          "{\"time\":200,\"type\":\"word\",\"start\":2,\"end\":3,\"value\":\"b\"}\n"
                          "{\"time\":500,\"type\":\"word\",\"start\":4,\"end\":5,\"value\":\"c\"}\n",
                          "w.marks");
-    EXPECT_EQ(t.segments.back().end, 500 * kTicksPerMillisecond + 300 * kTicksPerMillisecond);
+    EXPECT_EQ(t.segments.back().time.end, 500 * kTicksPerMillisecond + 300 * kTicksPerMillisecond);
 }
 
 TEST(Azure, WordsAreSegmentsAndTheirVisemesPhones) {
@@ -169,10 +169,10 @@ TEST(Azure, WordsAreSegmentsAndTheirVisemesPhones) {
     EXPECT_EQ(taai.label, "taai3");
     ASSERT_EQ(taai.phones.size(), 3u); // t, aa, i as Azure IDs 19, 2, 6
     EXPECT_EQ(taai.phones[0].label, "19");
-    EXPECT_EQ(taai.phones[0].start, taai.start);
+    EXPECT_EQ(taai.phones[0].time.start, taai.time.start);
     EXPECT_EQ(taai.phones[1].label, "2");
-    EXPECT_EQ(taai.phones[1].end, taai.phones[2].start);
-    EXPECT_EQ(taai.phones[2].end, taai.end);
+    EXPECT_EQ(taai.phones[1].time.end, taai.phones[2].time.start);
+    EXPECT_EQ(taai.phones[2].time.end, taai.time.end);
     EXPECT_EQ(taai.phones[0].where.line, 3u);
 }
 

@@ -38,8 +38,8 @@ Timing phones(std::initializer_list<std::pair<Ticks, const char*>> ends) {
     std::size_t line = 0;
     for (auto [end, label] : ends) {
         TimedSegment s;
-        s.start = start;
-        s.end = end;
+        s.time.start = start;
+        s.time.end = end;
         s.label = label;
         s.where = {"p.lab", ++line, 1};
         t.segments.push_back(s);
@@ -62,8 +62,8 @@ TEST(Grouping, PhoneLevelHtkOfTheExampleGivesItsSyllableTimes) {
     ASSERT_EQ(saan.label, "saan1");
     ASSERT_EQ(saan.phones.size(), 3u); // s aa1 n, kept for the lips
     EXPECT_EQ(saan.phones[2].label, "n");
-    EXPECT_EQ(saan.phones[0].start, saan.start);
-    EXPECT_EQ(saan.phones[2].end, saan.end);
+    EXPECT_EQ(saan.phones[0].time.start, saan.time.start);
+    EXPECT_EQ(saan.phones[2].time.end, saan.time.end);
 }
 
 TEST(Grouping, PhoneLevelTextGridOfTheExampleGivesItsSyllableTimes) {
@@ -119,8 +119,8 @@ TEST(Grouping, RecognisesEspeakYue) {
                                 Language::yue);
         EXPECT_EQ(labels(g),
                   (std::vector<std::string>{"taai3", "ping4", "saan1", "ding2", "_", "gwong2"}));
-        EXPECT_EQ(g.segments[2].start, 400);
-        EXPECT_EQ(g.segments[2].end, 700);
+        EXPECT_EQ(g.segments[2].time.start, 400);
+        EXPECT_EQ(g.segments[2].time.end, 700);
     }
 }
 

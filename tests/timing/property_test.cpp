@@ -61,10 +61,10 @@ void check_timing(const Timing& t, const std::string& input) {
     EXPECT_FALSE(t.segments.empty()) << t.format << ":\n" << input.substr(0, 300);
     const TimedSegment* previous = nullptr;
     for (const TimedSegment& s : t.segments) {
-        EXPECT_GE(s.start, 0) << input.substr(0, 300);
-        EXPECT_LE(s.start, s.end) << input.substr(0, 300);
+        EXPECT_GE(s.time.start, 0) << input.substr(0, 300);
+        EXPECT_LE(s.time.start, s.time.end) << input.substr(0, 300);
         if (previous) {
-            EXPECT_GE(s.start, previous->end) << input.substr(0, 300);
+            EXPECT_GE(s.time.start, previous->time.end) << input.substr(0, 300);
         }
         EXPECT_GE(s.where.line, 1u);
         EXPECT_GE(s.where.column, 1u);

@@ -47,7 +47,7 @@ inline std::vector<Span> spans(const Timing& t, bool with_silences = true) {
     for (const TimedSegment& s : t.segments) {
         bool silent = is_silence_label(s.label);
         if (silent && !with_silences) continue;
-        out.push_back({s.start, s.end, silent ? "sil" : s.label});
+        out.push_back({s.time.start, s.time.end, silent ? "sil" : s.label});
     }
     return out;
 }

@@ -1,6 +1,6 @@
 // Annotation syllables paired with times.
+#include "common/text.hpp"
 #include "fapgen/synth/utterance.hpp"
-#include "text.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -87,18 +87,18 @@ TimedWord SyllableClock::place(ProsodicWord word) {
                                            "found the label '{}'",
                                            syllable.text, word.syllable_position(i),
                                            segment.label));
-        if (segment.end <= segment.start)
+        if (segment.time.end <= segment.time.start)
             throw timing_error(segment, "empty-interval",
                                fmt::format("expected a positive duration for the syllable '{}' "
                                            "({}), found {} s to {} s",
                                            syllable.text, word.syllable_position(i),
-                                           text::format_seconds(segment.start),
-                                           text::format_seconds(segment.end)));
-        timed.syllables.push_back({segment.start, segment.end});
+                                           text::format_seconds(segment.time.start),
+                                           text::format_seconds(segment.time.end)));
+        timed.syllables.push_back(segment.time);
         if (segment.phones.empty()) ++syllables_without_phones_;
         for (const TimedPhone& p : segment.phones)
-            if (p.end > p.start)
-                phones_.push_back({p.start, p.end}, Phone{p.label, p.where, syllables_placed_});
+            if (p.time.end > p.time.start)
+                phones_.push_back(p.time, Phone{p.label, p.where, syllables_placed_});
         ++syllables_placed_;
     }
     timed.word = std::move(word);
@@ -122,7 +122,7 @@ Ticks SyllableClock::end_of_speech() const {
     if (!timing_) return nominal_time_;
     Ticks end = 0;
     for (const TimedSegment& s : timing_->segments)
-        end = std::max(end, s.end);
+        end = std::max(end, s.time.end);
     return end;
 }
 

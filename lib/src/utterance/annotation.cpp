@@ -1,8 +1,8 @@
 #include "fapgen/synth/annotation.hpp"
 
+#include "common/text.hpp"
 #include "fapgen/fap/utf8.hpp"
 #include "fapgen/synth/readings.hpp"
-#include "text.hpp"
 
 #include <algorithm>
 #include <fmt/format.h>

@@ -17,8 +17,7 @@ namespace fapgen::synth {
 
 // One phone of a syllable, as the timing file gave it.
 struct TimedPhone {
-    Ticks start = 0;
-    Ticks end = 0;
+    Interval time;
     std::string label;    // as written, e.g. "aai3", "t", "AY1"
     SourceLocation where; // where the phone was read
 };
@@ -36,8 +35,7 @@ struct SyllableAnnotation {
 
 // One labelled interval of a timing file.
 struct TimedSegment {
-    Ticks start = 0;
-    Ticks end = 0;
+    Interval time;
     std::string label;       // as written: a syllable, a phone, or a silence label
     SourceLocation where;    // where the segment was read, for messages; the column is the
                              // label's, which messages about pairing point at

@@ -134,7 +134,7 @@ public:
 };
 
 struct TierItem {
-    Ticks start = 0, end = 0;
+    Interval time;
     std::string text;
     std::size_t line = 0, column = 0;
 };
@@ -205,8 +205,9 @@ std::vector<Tier> parse_tiers(const SourceText& source) {
                 fmt::format("{} {} of {} in tier \"{}\"", tier.intervals ? "interval" : "point",
                             i + 1, n, tier.name);
             TierItem item;
-            item.start = p.time(fmt::format("the xmin of {}", what));
-            item.end = tier.intervals ? p.time(fmt::format("the xmax of {}", what)) : item.start;
+            item.time.start = p.time(fmt::format("the xmin of {}", what));
+            item.time.end =
+                tier.intervals ? p.time(fmt::format("the xmax of {}", what)) : item.time.start;
             Token label = p.expect(TokenKind::string, fmt::format("the text of {}", what));
             item.text = std::string(trim(label.text));
             item.line = label.line;
@@ -260,14 +261,14 @@ void attach_phones(Timing& timing, const std::vector<Tier>& tiers, const Tier& c
     if (!phones) return;
     std::size_t s = 0;
     for (const TierItem& p : phones->items) {
-        if (p.end <= p.start || is_silence_label(p.text)) continue;
-        const Ticks mid = p.start + (p.end - p.start) / 2;
-        while (s < timing.segments.size() && timing.segments[s].end <= mid)
+        if (p.time.empty() || is_silence_label(p.text)) continue;
+        const Ticks mid = p.time.midpoint();
+        while (s < timing.segments.size() && timing.segments[s].time.end <= mid)
             ++s;
         if (s == timing.segments.size()) break;
         TimedSegment& syllable = timing.segments[s];
-        if (mid < syllable.start || is_silence_label(syllable.label)) continue;
-        syllable.phones.push_back({p.start, p.end, p.text, {source.file, p.line, p.column}});
+        if (mid < syllable.time.start || is_silence_label(syllable.label)) continue;
+        syllable.phones.push_back({p.time, p.text, {source.file, p.line, p.column}});
     }
 }
 
@@ -291,15 +292,14 @@ Timing read_textgrid(std::istream& in, const std::string& file_name, const Timin
     for (const TierItem& i : tier.items) {
         // Praat's intervals tile their tier; a gap or an overlap means the file was edited by
         // hand or cut.
-        if (!timing.segments.empty() && i.start != timing.segments.back().end &&
-            i.start > timing.segments.back().end)
+        if (!timing.segments.empty() && i.time.start > timing.segments.back().time.end)
             throw source.error(i.line, i.column, 1, "gap-in-tier",
                                fmt::format("expected interval \"{}\" of tier \"{}\" to start where "
                                            "the previous one ends, {}, found {}",
                                            i.text, tier.name,
-                                           seconds_text(timing.segments.back().end),
-                                           seconds_text(i.start)));
-        add_segment(timing, i.start, i.end, i.text, source, i.line, i.column);
+                                           seconds_text(timing.segments.back().time.end),
+                                           seconds_text(i.time.start)));
+        add_segment(timing, i.time.start, i.time.end, i.text, source, i.line, i.column);
     }
     if (timing.segments.empty())
         throw source.error_at_end(

@@ -1,5 +1,5 @@
 // Audacity label tracks: `start<TAB>end<TAB>label` per line, times in seconds.
-#include "../text.hpp"
+#include "common/text.hpp"
 #include "timing_readers.hpp"
 
 #include <algorithm>
@@ -105,23 +105,23 @@ Timing read_audacity(std::istream& in, const std::string& file_name) {
                                         what, field.text));
         }
         TimedSegment segment;
-        segment.start = *times[0];
-        segment.end = *times[1];
+        segment.time.start = *times[0];
+        segment.time.end = *times[1];
         segment.label = fields.size() > 2 ? std::string(fields[2].text) : std::string();
         segment.where = {file_name, line_number, fields[2].column};
         segment.source_line = line;
-        if (segment.end < segment.start)
+        if (segment.time.end < segment.time.start)
             throw error(fields[1].column, fields[1].text.size(), "backward-interval",
                         fmt::format("expected an end time at or after the start {} s, found {} "
                                     "s (a backward interval)",
                                     fields[0].text, fields[1].text));
-        if (segment.start < previous_end)
+        if (segment.time.start < previous_end)
             throw error(fields[0].column, fields[0].text.size(), "overlapping-interval",
                         fmt::format("expected a start at or after {} s, where the interval of "
                                     "line {} ends, found {} s (overlapping intervals)",
                                     text::format_seconds(previous_end), previous_line,
                                     fields[0].text));
-        previous_end = segment.end;
+        previous_end = segment.time.end;
         previous_line = line_number;
         timing.segments.push_back(std::move(segment));
     }

@@ -194,16 +194,18 @@ Timing read_azure(std::istream& in, const std::string& file_name, const TimingOp
     // A word keeps the visemes spoken within it, each until the next, for lip synchronisation.
     for (TimedSegment& s : timing.segments) {
         if (is_silence_label(s.label)) continue;
-        auto v = std::lower_bound(visemes.begin(), visemes.end(), s.start,
+        auto v = std::lower_bound(visemes.begin(), visemes.end(), s.time.start,
                                   [](const Event& e, Ticks at) { return e.offset < at; });
         // A silence viseme within a word ends the phone before it and is dropped.
-        for (; v != visemes.end() && v->offset < s.end; ++v) {
-            if (!s.phones.empty() && s.phones.back().start == v->offset) s.phones.pop_back();
-            s.phones.push_back(
-                {v->offset, v->offset, std::to_string(v->viseme), {file_name, v->line, v->column}});
+        for (; v != visemes.end() && v->offset < s.time.end; ++v) {
+            if (!s.phones.empty() && s.phones.back().time.start == v->offset) s.phones.pop_back();
+            s.phones.push_back({{v->offset, v->offset},
+                                std::to_string(v->viseme),
+                                {file_name, v->line, v->column}});
         }
         for (std::size_t k = 0; k < s.phones.size(); ++k)
-            s.phones[k].end = k + 1 < s.phones.size() ? s.phones[k + 1].start : s.end;
+            s.phones[k].time.end =
+                k + 1 < s.phones.size() ? s.phones[k + 1].time.start : s.time.end;
         std::erase_if(s.phones, [](const TimedPhone& p) { return p.label == "0"; });
     }
     return timing;

@@ -2,7 +2,7 @@
 // messages that name the unit assumed.
 #pragma once
 
-#include "../text.hpp"
+#include "common/text.hpp"
 #include "fapgen/synth/timing.hpp"
 
 #include <istream>

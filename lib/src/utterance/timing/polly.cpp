@@ -199,18 +199,18 @@ Timing read_polly(std::istream& in, const std::string& file_name, const TimingOp
     if (!words.empty())
         for (TimedSegment& s : timing.segments) {
             if (is_silence_label(s.label)) continue;
-            auto v = std::lower_bound(visemes.begin(), visemes.end(), s.start,
+            auto v = std::lower_bound(visemes.begin(), visemes.end(), s.time.start,
                                       [](const Mark* m, Ticks t) { return m->time < t; });
-            for (; v != visemes.end() && (*v)->time < s.end; ++v)
+            for (; v != visemes.end() && (*v)->time < s.time.end; ++v)
                 if (!is_sil(**v))
-                    s.phones.push_back({(*v)->time,
-                                        (*v)->time,
+                    s.phones.push_back({{(*v)->time, (*v)->time},
                                         (*v)->value,
                                         {file_name, (*v)->line, (*v)->value_column + 1}});
         }
     for (TimedSegment& s : timing.segments)
         for (std::size_t k = 0; k < s.phones.size(); ++k)
-            s.phones[k].end = k + 1 < s.phones.size() ? s.phones[k + 1].start : s.end;
+            s.phones[k].time.end =
+                k + 1 < s.phones.size() ? s.phones[k + 1].time.start : s.time.end;
     check_plausible_timing(timing, "milliseconds", options);
     return timing;
 }

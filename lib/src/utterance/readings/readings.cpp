@@ -1,6 +1,6 @@
 #include "fapgen/synth/readings.hpp"
 
-#include "../text.hpp"
+#include "common/text.hpp"
 #include "fapgen/fap/utf8.hpp"
 
 #include <algorithm>

@@ -125,8 +125,8 @@ std::string late_time_message(std::string_view label, Ticks time, std::string_vi
 void add_segment(Timing& timing, Ticks start, Ticks end, std::string label,
                  const SourceText& source, std::size_t line, std::size_t label_column) {
     TimedSegment segment;
-    segment.start = start;
-    segment.end = end;
+    segment.time.start = start;
+    segment.time.end = end;
     segment.label = std::move(label);
     segment.where = {source.file, line, label_column};
     segment.source_line = source.line(line);
@@ -183,36 +183,36 @@ void check_plausible_timing(const Timing& timing, std::string_view unit,
     using timing_text::seconds_text;
     const TimedSegment* previous = nullptr;
     for (const TimedSegment& s : timing.segments) {
-        if (s.start < 0)
+        if (s.time.start < 0)
             throw segment_error(s, "negative-time",
                                 fmt::format("expected times >= 0, found '{}' starting at {}{}",
-                                            s.label, seconds_text(s.start),
+                                            s.label, seconds_text(s.time.start),
                                             unit_hint(0, unit, options)));
-        if (s.end > options.latest_time)
+        if (s.time.end > options.latest_time)
             throw segment_error(s, "implausible-time",
-                                timing_text::late_time_message(s.label, s.end, unit, options));
-        if (s.end < s.start)
+                                timing_text::late_time_message(s.label, s.time.end, unit, options));
+        if (s.time.end < s.time.start)
             throw segment_error(
                 s, "backward-interval",
                 fmt::format("expected '{}' to end at or after its start {}, found an end at {} "
                             "(a backward interval; times read as {})",
-                            s.label, seconds_text(s.start), seconds_text(s.end), unit));
-        if (previous && s.start < previous->start)
+                            s.label, seconds_text(s.time.start), seconds_text(s.time.end), unit));
+        if (previous && s.time.start < previous->time.start)
             throw segment_error(
                 s, "non-monotonic",
                 fmt::format("expected segments in time order, found '{}' starting at {}, before "
                             "'{}' of line {} at {} (times read as {})",
-                            s.label, seconds_text(s.start), previous->label, previous->where.line,
-                            seconds_text(previous->start), unit));
-        if (previous && s.start < previous->end)
+                            s.label, seconds_text(s.time.start), previous->label,
+                            previous->where.line, seconds_text(previous->time.start), unit));
+        if (previous && s.time.start < previous->time.end)
             throw segment_error(
                 s, "overlapping-interval",
                 fmt::format("expected '{}' to start at or after {}, where '{}' of line {} ends, "
                             "found {} (overlapping segments; times read as {})",
-                            s.label, seconds_text(previous->end), previous->label,
-                            previous->where.line, seconds_text(s.start), unit));
+                            s.label, seconds_text(previous->time.end), previous->label,
+                            previous->where.line, seconds_text(s.time.start), unit));
         if (!is_silence_label(s.label)) {
-            Ticks duration = s.end - s.start;
+            Ticks duration = s.time.end - s.time.start;
             if (duration > options.longest_segment)
                 throw segment_error(s, "implausible-duration",
                                     fmt::format("expected '{}' to last at most {}, found {}{}",

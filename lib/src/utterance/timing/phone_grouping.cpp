@@ -588,8 +588,8 @@ Timing group_phones(const Timing& phones, const std::vector<ExpectedSyllable>& s
         syllable.phones.clear();
         for (std::size_t k = 0; k < m.lengths[s]; ++k, ++p) {
             const TimedSegment& phone = phones.segments[p];
-            syllable.end = phone.end;
-            syllable.phones.push_back({phone.start, phone.end, phone.label, phone.where});
+            syllable.time.end = phone.time.end;
+            syllable.phones.push_back({phone.time, phone.label, phone.where});
         }
         out.segments.push_back(std::move(syllable));
     }
