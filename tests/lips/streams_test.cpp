@@ -26,9 +26,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// The documented defaults (docs/lips-coarticulation.md), used where `fapgen model` does not
-// print the setting: the closure margin (MNS), the aa viseme's jaw opening, the widest of the
-// table (MNS), and the visual lead (frames; "frame k shows audio time (k + 1) / fps").
+// The documented defaults (docs/lips-coarticulation.md), used as long as `fapgen model` does
+// not print the lip settings (it prints the head model's only): the closure margin (MNS), the aa
+// viseme's jaw opening, the widest of the table (MNS), and the visual lead (frames; "frame k shows
+// audio time (k + 1) / fps").
 constexpr double kDocumentedClosureMargin = 20;
 constexpr double kDocumentedWidestJaw = 260;
 constexpr double kLeadFrames = 1;
@@ -387,8 +388,8 @@ std::optional<double> model_setting(const std::string& key) {
     static const std::string text = fapgen({"model"}, "model").out;
     std::string k = std::regex_replace(key, std::regex(R"(\.)"), R"(\.)");
     std::smatch m;
-    std::regex re("(^|\\n)[ \\t]*" + k + "[ \\t]*[=:][ \\t]*(-?[0-9.]+)");
-    if (std::regex_search(text, m, re)) return std::stod(m[2]);
+    std::regex re("(^|\\n)[ \\t]*(lips\\.)?" + k + "[ \\t]*[=:][ \\t]*(-?[0-9.]+)");
+    if (std::regex_search(text, m, re)) return std::stod(m[3]);
     return std::nullopt;
 }
 
