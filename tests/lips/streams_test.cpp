@@ -7,6 +7,7 @@
 #include "fapgen/fap/reader.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
