@@ -367,14 +367,23 @@ TEST(LipTrack, LongOpenVowelReachesTheWidestJaw) {
         EXPECT_LT(out.frames[k][at(5)], -widest);
         EXPECT_LT(out.frames[k][at(4)], 0);
     }
-    // A 60 ms aa in fast speech does not get there: the neighbours pull it back.
+    // A 60 ms aa in fast speech: the neighbours pull the blend back, but the vowel's apex
+    // frame still opens fully (lips.vowel.apex_share 1); with the apex rule off it does not.
     auto fast = timeline({pause(200), t(40), aa(60), t(40), pause(200)});
-    Sampled out = sample_all(fast, settings, 25);
-    double top = 0;
-    for (const LipFrame& v : out.frames)
-        top = std::max(top, v[at(3)]);
-    EXPECT_LT(top, 0.97 * widest);
-    EXPECT_GT(top, 0.3 * widest);
+    for (double share : {1.0, 0.0}) {
+        LipSettings s = settings;
+        s.vowel_apex_share = share;
+        Sampled out = sample_all(fast, s, 25);
+        double top = 0;
+        for (const LipFrame& v : out.frames)
+            top = std::max(top, v[at(3)]);
+        if (share == 1.0) {
+            EXPECT_DOUBLE_EQ(top, widest);
+        } else {
+            EXPECT_LT(top, 0.97 * widest);
+            EXPECT_GT(top, 0.3 * widest);
+        }
+    }
 }
 
 // The frames that show a shape: frame k shows audio time (k + 1) / fps with the default lead.
@@ -494,7 +503,14 @@ TEST(LipTrack, LipsCloseTowardsABilabialAndOpenFromIt) {
             // the closure to the vowel's middle they only open.
             auto before = led_frames(shapes[1], fps, out.frames.size());
             auto after = led_frames(shapes[3], fps, out.frames.size());
-            std::size_t from = before[before.size() / 2], to = after[after.size() / 2];
+            // From the widest frame of what comes before to that of the vowel after.
+            auto widest_of = [&](const std::vector<std::size_t>& ks) {
+                std::size_t best = ks.front();
+                for (std::size_t k : ks)
+                    if (aperture(out.frames[k]) > aperture(out.frames[best])) best = k;
+                return best;
+            };
+            std::size_t from = widest_of(before), to = widest_of(after);
             std::size_t shut = from;
             while (shut < to && !closed(out.frames[shut], settings.closure_margin))
                 ++shut;

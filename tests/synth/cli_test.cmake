@@ -174,7 +174,7 @@ elseif(CASE STREQUAL "model-roundtrip")
                       [head.point3] [head.point4] [head.random] [head.blend])
   list(FILTER tables INCLUDE REGEX "^\\[lips")
   list(LENGTH tables lip_tables)
-  if(NOT head_tables STREQUAL expected_tables OR NOT lip_tables EQUAL 58)
+  if(NOT head_tables STREQUAL expected_tables OR NOT lip_tables EQUAL 59)
     message(FATAL_ERROR "fapgen model printed the tables ${head_tables} and ${lip_tables} lips "
                         "tables")
   endif()

@@ -95,6 +95,7 @@ ModelSettings changed_settings() {
     s.lips.closed_pause_min_frames = 4;
     s.lips.lead_frames = 0.5;
     s.lips.outer_lower_lip_share = 0.6;
+    s.lips.vowel_apex_share = 0.9;
     lips::SyllableSplitSettings& x = s.syllable_split;
     for (double* ms : {&x.unaspirated_stop_ms, &x.aspirated_stop_ms, &x.nasal_ms, &x.lateral_ms,
                        &x.fricative_ms, &x.retroflex_r_ms, &x.unaspirated_affricate_ms,
@@ -129,7 +130,8 @@ TEST(Settings, FileHasTheTomlLayout) {
                           "sibilant", "tongue", "glottal"})
         for (std::string g : {"opening", "width", "protrusion", "corners"})
             expected.push_back("[lips.dominance." + c + "." + g + "]");
-    for (std::string t : {"closure", "labiodental", "pause", "lead", "outer_lower_lip", "split"})
+    for (std::string t :
+         {"closure", "labiodental", "pause", "lead", "vowel", "outer_lower_lip", "split"})
         expected.push_back("[lips." + t + "]");
     EXPECT_EQ(tables, expected);
     for (std::string line :
@@ -228,8 +230,8 @@ TEST(Settings, TableRowsAreComplete) {
         EXPECT_EQ(find_setting(row.key()), &row);
     }
     // Every member of ModelSettings: the head's, then the lips' targets (15 visemes x 7),
-    // dominance (exponent, window; 9 classes x 4 groups x 3), rules (9) and split (22).
-    EXPECT_EQ(keys.size(), 1u + 1 + 1 + 4 + 4 * 5 + 3 + 2 + 15 * 7 + 2 + 9 * 4 * 3 + 9 + 22);
+    // dominance (exponent, window; 9 classes x 4 groups x 3), rules (10) and split (22).
+    EXPECT_EQ(keys.size(), 1u + 1 + 1 + 4 + 4 * 5 + 3 + 2 + 15 * 7 + 2 + 9 * 4 * 3 + 10 + 22);
     EXPECT_TRUE(is_setting_table("head"));
     EXPECT_TRUE(is_setting_table("head.point4"));
     EXPECT_FALSE(is_setting_table("head.point5"));

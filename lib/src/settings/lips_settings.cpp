@@ -62,7 +62,8 @@ constexpr std::array<std::string_view, 7> kTargetSources{
 
 SettingRange target_range(std::string_view unit) {
     return closed(-1000, 1000, std::string(unit),
-                  "1000 units (a mouth-nose separation) moves a lip off any face");
+                  "1000 units (a whole mouth-nose separation or mouth width) moves a lip off any "
+                  "face");
 }
 
 } // namespace
@@ -160,6 +161,12 @@ void lips_rule_settings(SettingRows& rows) {
         "ITU-R BT.1359: the mouth may lead the sound (noticed from 45 ms of sound lead), never lag",
         closed(0, 1, "frames", "the mouth leads the sound by at most a frame, never lags it"),
         [](auto& s) -> auto& { return s.lips.lead_frames; }));
+    rows.push_back(number_setting(
+        "lips.vowel", "apex_share",
+        "fapgen decision, as Greta's vowel apex keys: a vowel's centre frame is at least this "
+        "open",
+        closed(0, 1, "", "0 leaves the blend alone, 1 opens every vowel fully at its centre"),
+        [](auto& s) -> auto& { return s.lips.vowel_apex_share; }));
     rows.push_back(number_setting(
         "lips.outer_lower_lip", "share",
         "Greta's lip-to-FAP rule: outer lower lip (52, 57, 58) moves half the inner (5)",

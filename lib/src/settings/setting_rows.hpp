@@ -69,7 +69,8 @@ void lips_target_settings(SettingRows& rows, std::size_t viseme); // [lips.targe
 void lips_dominance_settings(SettingRows& rows);                  // [lips.dominance]
 // [lips.dominance.<class>.<group>]
 void lips_class_dominance_settings(SettingRows& rows, std::size_t phone_class, std::size_t group);
-// [lips.closure], [lips.labiodental], [lips.pause], [lips.lead], [lips.outer_lower_lip]
+// [lips.closure], [lips.labiodental], [lips.pause], [lips.lead], [lips.vowel],
+// [lips.outer_lower_lip]
 void lips_rule_settings(SettingRows& rows);
 void lips_split_settings(SettingRows& rows); // [lips.split]
 

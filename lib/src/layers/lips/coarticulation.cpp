@@ -1,6 +1,6 @@
 // The coarticulation engine: Cohen & Massaro's dominance-weighted blend of mouth-shape targets
 // per articulatory group, the hard rules after it, and the FAP 1 visemes (see
-// docs/lips-coarticulation.md).
+// docs/lips.md).
 #include "fapgen/synth/lips/coarticulation.hpp"
 
 #include <algorithm>
@@ -173,6 +173,14 @@ void LipTrack::find_rule_frames(const Timeline<MouthShape>& shapes) {
                 closed_.push_back({r.first, r.last, i});
             continue;
         }
+        if ((shape.value.phone_class == PhoneClass::vowel ||
+             shape.value.phone_class == PhoneClass::rounded) &&
+            shape.value.viseme >= Viseme::aa) {
+            // Midpoints come in order; a frame shared by two short vowels goes to the first.
+            std::int64_t k = std::max<std::int64_t>(0, nearest_led_frame(audio.midpoint()));
+            if (apex_.empty() || apex_.back().frame < k) apex_.push_back({k, i});
+            continue;
+        }
         if (shape.value.phone_class == PhoneClass::labiodental) {
             // Midpoints come in order, so these frames do too.
             std::int64_t k = std::max<std::int64_t>(0, nearest_led_frame(audio.midpoint()));
@@ -267,6 +275,10 @@ void LipTrack::seek(std::int64_t frame, double time) const {
             std::partition_point(closed_.begin(), closed_.end(), before) - closed_.begin());
         c.labial = static_cast<std::size_t>(
             std::lower_bound(labial_.begin(), labial_.end(), frame) - labial_.begin());
+        c.apex = static_cast<std::size_t>(
+            std::partition_point(apex_.begin(), apex_.end(),
+                                 [&](const Apex& a) { return a.frame < frame; }) -
+            apex_.begin());
     } else {
         while (c.shape < shapes_.size() && shapes_[c.shape].end + window_ <= time)
             ++c.shape;
@@ -373,7 +385,19 @@ void LipTrack::sample(std::int64_t frame, LipFrame& out) const {
         double w = weight[group_of(p)];
         v[p] = w > 0 ? sum[p] / w : 0.0;
     }
-    if (in_ranges(closure_, cursor_.closure, frame)) {
+    while (cursor_.apex < apex_.size() && apex_[cursor_.apex].frame < frame)
+        ++cursor_.apex;
+    const bool closing = in_ranges(closure_, cursor_.closure, frame);
+    if (!closing && cursor_.apex < apex_.size() && apex_[cursor_.apex].frame == frame) {
+        // The vowel's own opening, at least: the jaw down, the lips apart (FAPs 4 and 5 open
+        // towards negative values).
+        const Shape& s = shapes_[apex_[cursor_.apex].shape];
+        const double share = settings_.vowel_apex_share;
+        v[kJaw] = std::max(v[kJaw], share * s.target[kJaw]);
+        v[kTopLip] = std::min(v[kTopLip], share * s.target[kTopLip]);
+        v[kBottomLip] = std::min(v[kBottomLip], share * s.target[kBottomLip]);
+    }
+    if (closing) {
         double missing =
             v[kJaw] + settings_.closure_margin + kRoundingAllowance - (v[kTopLip] + v[kBottomLip]);
         if (missing > 0) {

@@ -85,6 +85,9 @@ std::optional<std::string> check_lip_settings(const LipSettings& s) {
         return problem(fmt::format("expected lead.frames in [0, 1] (the mouth may lead the "
                                    "sound by up to a frame, never lag it), found {}",
                                    s.lead_frames));
+    if (!(s.vowel_apex_share >= 0 && s.vowel_apex_share <= 1))
+        return problem(
+            fmt::format("expected vowel.apex_share in [0, 1], found {}", s.vowel_apex_share));
     if (!(s.outer_lower_lip_share >= 0 && s.outer_lower_lip_share <= 2))
         return problem(fmt::format("expected outer_lower_lip.share in [0, 2], found {}",
                                    s.outer_lower_lip_share));

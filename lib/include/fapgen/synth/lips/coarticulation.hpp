@@ -1,7 +1,7 @@
 // The lip layer's coarticulation: a timeline of mouth shapes becomes lip FAP values for every
 // frame (Cohen & Massaro's dominance blend per articulatory group, then hard rules for bilabial
 // closure, labiodentals, pauses and the visual lead), or FAP 1 visemes for `--lips viseme`.
-// docs/lips-coarticulation.md gives every number with its unit and source.
+// docs/lips.md gives every number with its unit and source.
 #pragma once
 
 #include "fapgen/synth/lips/visemes.hpp"
@@ -204,6 +204,11 @@ struct LipSettings {
     // Outer lower lip (FAPs 52, 57, 58) = this share of FAP 5: the outer contour moves half as
     // much as the inner one (Greta's lip-to-FAP rule).
     double outer_lower_lip_share = 0.5;
+    // Vowel apex: on the frame nearest a vowel's centre the mouth is at least this share of the
+    // vowel's own opening (jaw, upper and lower lip), as a vowel's apex key in Greta's lip model
+    // holds its target; 1 makes every open vowel reach the table's widest opening however its
+    // neighbours pull, 0 leaves the blend alone. A bilabial's closure frame keeps its closure.
+    double vowel_apex_share = 1.0;
 
     bool operator==(const LipSettings&) const = default;
 };
@@ -271,6 +276,7 @@ private:
         std::size_t closure = 0; // first closure range not ended before the frame
         std::size_t closed = 0;  // first closed-pause span not ended before the frame
         std::size_t labial = 0;  // first labiodental centre frame not before the frame
+        std::size_t apex = 0;    // first vowel apex not before the frame
         std::int64_t frame = -1;
     };
     struct Params {
@@ -304,7 +310,13 @@ private:
     std::vector<FrameRange> closure_;  // bilabial closure frames, sorted, disjoint
     std::vector<ClosedPause> closed_;  // sorted, disjoint
     std::vector<std::int64_t> labial_; // labiodental centre frames, sorted
-    double closure_top_share_ = 0.2;   // share of a closure's missing travel given to FAP 4
+    // Vowel apexes: the frame nearest each vowel's centre, and the shape that opens it there.
+    struct Apex {
+        std::int64_t frame = 0;
+        std::size_t shape = 0;
+    };
+    std::vector<Apex> apex_;         // sorted by frame, one per frame
+    double closure_top_share_ = 0.2; // share of a closure's missing travel given to FAP 4
     mutable Cursor cursor_;
 };
 
