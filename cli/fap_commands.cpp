@@ -10,6 +10,7 @@
 #include "options.hpp"
 
 #include <algorithm>
+#include <bitset>
 #include <charconv>
 #include <cmath>
 #include <fmt/format.h>
@@ -433,6 +434,30 @@ std::optional<fap::Tolerances> parse_tolerances(const std::vector<std::string>& 
     return t;
 }
 
+// --only: FAPs by number or name, separated by commas; may be repeated.
+std::optional<std::bitset<fap::kFapCount + 1>> parse_only(const std::vector<std::string>& specs) {
+    std::bitset<fap::kFapCount + 1> kept;
+    for (const std::string& spec : specs) {
+        std::size_t start = 0;
+        while (start <= spec.size()) {
+            std::size_t comma = spec.find(',', start);
+            std::string item =
+                spec.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+            auto fap = fap::find_fap(item);
+            if (!fap) {
+                print_usage_error("diff", fmt::format("--only: expected FAP numbers (1-68) or "
+                                                      "names separated by commas, found '{}'",
+                                                      item));
+                return std::nullopt;
+            }
+            kept.set(static_cast<std::size_t>(*fap));
+            if (comma == std::string::npos) break;
+            start = comma + 1;
+        }
+    }
+    return kept;
+}
+
 int run_diff_command(const std::vector<std::string>& args) {
     CommandLine cl{
         "diff", "fapgen diff [options] A B",
@@ -444,8 +469,11 @@ int run_diff_command(const std::vector<std::string>& args) {
         "Exit status: 0 equal within tolerance, 1 different, 2 trouble (usage, I/O, a file "
         "that does not parse)."};
     std::string a_path, b_path, format_text;
-    std::vector<std::string> tolerance_specs;
+    std::vector<std::string> tolerance_specs, only_specs;
     cl.options.add_options()(
+        "only", po::value(&only_specs)->composing(),
+        "compare only these FAPs (numbers or names, e.g. 48 or head_pitch,open_jaw); the others "
+        "are ignored, masks included; may be repeated")(
         "tolerance", po::value(&tolerance_specs)->composing(),
         "allowed absolute difference in FAP units: N for every FAP, or FAP=N,... per FAP "
         "(number or name); may be repeated")("quiet,q", "print nothing; only the exit status")(
@@ -456,7 +484,8 @@ int run_diff_command(const std::vector<std::string>& args) {
     if (auto exit = parse_command_line(cl, args, vm)) return *exit;
     auto format = parse_format(cl.command, format_text);
     auto tolerances = parse_tolerances(tolerance_specs);
-    if (!format || !tolerances) return kExitTrouble;
+    auto only = parse_only(only_specs);
+    if (!format || !tolerances || !only) return kExitTrouble;
     if (a_path.empty() || b_path.empty()) {
         print_usage_error(cl.command, "expected two files A and B");
         return kExitTrouble;
@@ -469,6 +498,7 @@ int run_diff_command(const std::vector<std::string>& args) {
         fap::Reader ra(in_a.stream(), in_a.display_name());
         fap::Reader rb(in_b.stream(), in_b.display_name());
         diff = fap::compare_streams(ra, rb, *tolerances);
+        if (!only_specs.empty()) diff->keep_only(*only);
     } catch (const Error& e) {
         if (!quiet) fmt::print(stderr, "{}\n", e.diagnostic());
         return kExitTrouble;

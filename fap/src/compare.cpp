@@ -57,6 +57,11 @@ std::string_view header_field_key(HeaderField field) {
     return "";
 }
 
+void StreamDifference::keep_only(const std::bitset<kFapCount + 1>& kept) {
+    for (std::size_t fap = 1; fap < faps.size(); ++fap)
+        if (!kept.test(fap)) faps[fap] = FapDifference{};
+}
+
 bool StreamDifference::values_differ() const {
     return std::any_of(faps.begin(), faps.end(),
                        [](const FapDifference& d) { return d.beyond > 0; });

@@ -133,6 +133,27 @@ elseif(CASE STREQUAL "diff-tolerance")
     expect_match(err "--tolerance: expected" "--tolerance ${bad}")
   endforeach()
 
+elseif(CASE STREQUAL "diff-only")
+  # B changes open_jaw's values in frame 1 and stops animating it in frame 2: --only 48 sees
+  # neither, --only 3 (or by name) sees both.
+  string(REPLACE "1 20 -2000" "1 25 -2000" changed "${base}")
+  string(REPLACE "${m3_48}\n2 30 -3000" "${m48}\n2 -3000" changed "${changed}")
+  file(WRITE ${WORK}/b.fap "${changed}")
+  fapgen(diff --only 48 ${WORK}/a.fap ${WORK}/b.fap)
+  expect_status(0 "--only 48")
+  expect_match(out "streams are equal\n$" "--only 48 verdict")
+  fapgen(diff --only head_pitch --only 3 ${WORK}/a.fap ${WORK}/b.fap)
+  expect_status(1 "--only head_pitch --only 3")
+  expect_match(out "FAP 3 open_jaw: max 5" "open_jaw values")
+  expect_match(out "mask of FAP 3 open_jaw: on only in A in 1 frame" "open_jaw mask")
+  fapgen(diff --only open_jaw,48 --tolerance 5 ${WORK}/a.fap ${WORK}/b.fap)
+  expect_status(1 "the mask difference counts whatever the tolerance")
+  foreach(bad 0 69 jaw "48,,3" "")
+    fapgen(diff --only "${bad}" ${WORK}/a.fap ${WORK}/b.fap)
+    expect_status(2 "--only '${bad}'")
+    expect_match(err "--only: expected FAP numbers" "--only '${bad}'")
+  endforeach()
+
 elseif(CASE STREQUAL "diff-masks")
   # Frame 1 does not animate head_pitch in B: a mask difference, not a value of 0.
   string(REPLACE "${m3_48}\n1 20 -2000" "${m48}\n1 -2000" changed "${base}")

@@ -3,7 +3,7 @@
 // say the mouth must do. No oracle here comes from the lip code: bilabials and open vowels are
 // read off the Jyutping or Pinyin text, syllable and pause times off the timing file the test
 // wrote, and the figures (closure margin, widest jaw opening, lead) from `fapgen model` or, where
-// it does not print them, from docs/lips-coarticulation.md.
+// it does not print them, from docs/lips.md.
 #include "fapgen/fap/reader.hpp"
 
 #include <algorithm>
@@ -27,7 +27,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// The documented defaults (docs/lips-coarticulation.md), used as long as `fapgen model` does
+// The documented defaults (docs/lips.md), used as long as `fapgen model` does
 // not print the lip settings (it prints the head model's only): the closure margin (MNS), the aa
 // viseme's jaw opening, the widest of the table (MNS), and the visual lead (frames; "frame k shows
 // audio time (k + 1) / fps").
@@ -35,7 +35,7 @@ constexpr double kDocumentedClosureMargin = 20;
 constexpr double kDocumentedWidestJaw = 260;
 constexpr double kLeadFrames = 1;
 
-// The lip FAPs of `--lips fap` (README, docs/lips-coarticulation.md "The FAPs written").
+// The lip FAPs of `--lips fap` (README, docs/lips.md "The FAPs written").
 bool is_lip_fap(int fap) {
     return (fap >= 3 && fap <= 13) || fap == 16 || fap == 17 || (fap >= 51 && fap <= 60);
 }
@@ -539,21 +539,16 @@ TEST(LipStreams, EveryBilabialSyllableCloses) {
 }
 
 TEST(LipStreams, OpenVowelsReachTheWidestJaw) {
-    // Finding: on the current defaults the jaw falls short on most long open vowels. Of the 37
-    // Jyutping aa and Pinyin a syllables of 160 ms or more in these utterances, 25 stay below
-    // 95 % of the aa target (247 of 260 MNS): their largest FAP 3 is 59-94 % of it (e.g.
-    // victoria-peak saan1, 740-940 ms: 165; cmn-25 xia4, 229 ms: 154; yue-25 gaam3, 400 ms:
-    // 245). The neighbouring consonants keep enough dominance inside the vowel to hold the
-    // blend down; that is a matter of the dominance settings, not a small fix.
-    if (std::getenv("FAPGEN_LIPS_FINDINGS") == nullptr)
-        GTEST_SKIP() << "the jaw reaches 59-94 % of the aa target on 25 of 37 long open vowels; "
-                        "set FAPGEN_LIPS_FINDINGS=1 to run";
+    // Every Jyutping aa and Pinyin a syllable, fast ones included, opens the jaw to at least
+    // 95 % of the table's widest opening (the aa target) on some frame showing it. (Without the
+    // vowel-apex rule, 25 of the 37 of 160 ms or more stayed at 59-94 %: the neighbouring
+    // consonants held the blend down.)
     double target = 0.95 * widest_jaw();
     for (const Input& in : inputs()) {
         auto frames = read_stream(synth(in, "fap"));
         std::size_t checked = 0;
         for (const Syllable& s : in.u.syllables()) {
-            if (!has_open_vowel(in.u.lang, s.text) || s.end - s.start < 160) continue;
+            if (!has_open_vowel(in.u.lang, s.text)) continue;
             ++checked;
             double top = -1e9;
             for (std::int64_t k :
@@ -713,16 +708,19 @@ std::string head_difference(const fs::path& a, const fs::path& b) {
 }
 
 TEST(LipStreams, LipsNeverMoveTheHead) {
-    // `fapgen diff A B --only 48` would say it at once, but fapgen diff has no --only: FAP 48
-    // is compared through the reader, and fapgen diff's report on the whole streams must list
-    // the lip FAPs and never head_pitch.
+    // `fapgen diff A B --only 48` reports no difference; FAP 48 compared through the reader
+    // agrees, and the whole streams differ in the lip FAPs (or FAP 1), never in head_pitch.
     for (const Input& in : inputs())
         for (std::string head : {"prosodic", "random"}) {
             fs::path none = synth(in, "none", head);
             for (std::string lips : {"fap", "viseme", "both"}) {
                 fs::path with = synth(in, lips, head);
-                EXPECT_EQ(head_difference(none, with), "")
-                    << in.u.name << " --head " << head << " --lips " << lips;
+                const std::string what = in.u.name + " --head " + head + " --lips " + lips;
+                Process only = fapgen({"diff", none.string(), with.string(), "--only", "48"},
+                                      in.u.name + "-diff-only-" + lips + "-" + head);
+                EXPECT_EQ(only.status, 0) << what << "\n" << only.out << only.err;
+                EXPECT_NE(only.out.find("streams are equal"), std::string::npos) << only.out;
+                EXPECT_EQ(head_difference(none, with), "") << what;
                 Process d = fapgen({"diff", none.string(), with.string()},
                                    in.u.name + "-diff-" + lips + "-" + head);
                 EXPECT_EQ(d.status, 1) << d.out << d.err;
@@ -738,7 +736,7 @@ TEST(LipStreams, LipsNeverMoveTheHead) {
 // preceding syllable with a final -p or -m (its closure and the hold of a final -p over a
 // pause's first frame are displayed up to there), and those displayed less than two frames
 // before a following syllable with a b, p or m initial (shown up to one frame before the phone,
-// docs/lips-coarticulation.md "Which frames", and displayed a frame earlier still by the lead).
+// docs/lips.md "Which frames", and displayed a frame earlier still by the lead).
 // So a syllable closes only when a closure falls in its own frames.
 std::set<std::size_t> closing_syllables(Lang lang, const std::vector<Syllable>& syllables,
                                         const fs::path& stream, int fps) {

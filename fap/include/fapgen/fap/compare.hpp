@@ -9,6 +9,7 @@
 #include "fapgen/fap/stream.hpp"
 
 #include <array>
+#include <bitset>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -72,6 +73,9 @@ struct StreamDifference {
     bool equal() const;
     // The fields that differ, in the order version, name, frame rate, frame count.
     std::vector<HeaderDifference> header_differences() const;
+    // Forgets every FAP outside `faps` (indexed by FAP number), as if neither stream animated
+    // it: `fapgen diff --only`.
+    void keep_only(const std::bitset<kFapCount + 1>& faps);
 };
 
 // The largest absolute difference between the FAP's fields in two frames: its value for FAPs
