@@ -14,8 +14,9 @@ against time in seconds (frame k at k / fps):
   - the lip width, FAP 6 (MW/1024);
   - the lip protrusion, FAP 17 (upper lip) and FAP 16 (lower lip) (MNS/1024);
 
-with the timing's syllables (boundaries and labels) and pauses (shaded). A frame that does not
-animate a FAP (FAP 1 frames of --lips both, for one) leaves a gap in that FAP's line. Python 3
+with the timing's syllables (boundaries and labels) and pauses (shaded). Each line joins the
+frames that carry its FAPs, so frames that do not (the FAP 1 frames of --lips both) are bridged,
+as a player that holds a FAP between the frames carrying it shows them. Python 3
 standard library only; the same input gives the same bytes out.
 
 Bad input stops the script with FILE:LINE:COL: error: expected ..., found ... (exit 1).
@@ -304,20 +305,14 @@ def draw(fps, count, frames, timing, margin, title):
             w(f'<line class="margin" x1="{left}" y1="{y}" x2="{left + plot_w}" y2="{y}" '
               f'stroke="#b03020" stroke-width="1" stroke-dasharray="8 4"/>')
         for (legend, colour, dash, _), points in zip(curves, series):
-            runs, run = [], []
-            for k, p in enumerate(points):
-                if p is None:
-                    if run:
-                        runs.append(run)
-                    run = []
-                else:
-                    run.append(f"{fmt(x_of(k / fps))},{fmt(y_of(p))}")
-            if run:
-                runs.append(run)
+            # One line through the frames that carry the FAP: a player holds or interpolates a
+            # FAP over the frames that do not.
+            run = [f"{fmt(x_of(k / fps))},{fmt(y_of(p))}" for k, p in enumerate(points)
+                   if p is not None]
             extra = f' stroke-dasharray="{dash}"' if dash else ""
-            for r in runs:
+            if run:
                 w(f'<polyline class="track" fill="none" stroke="{colour}" stroke-width="1.6"'
-                  f'{extra} points="{" ".join(r)}"/>')
+                  f'{extra} points="{" ".join(run)}"/>')
         w(f'<rect x="{left}" y="{y0}" width="{plot_w}" height="{panel_h}" fill="none" '
           f'stroke="#333333" stroke-width="1"/>')
         # Legend, in a row on the panel's title line, right of the title.
