@@ -7,6 +7,7 @@
 #include <cmath>
 #include <fmt/format.h>
 #include <limits>
+#include <numbers>
 #include <stdexcept>
 
 namespace fapgen::synth::lips {
@@ -388,14 +389,33 @@ void LipTrack::sample(std::int64_t frame, LipFrame& out) const {
     while (cursor_.apex < apex_.size() && apex_[cursor_.apex].frame < frame)
         ++cursor_.apex;
     const bool closing = in_ranges(closure_, cursor_.closure, frame);
-    if (!closing && cursor_.apex < apex_.size() && apex_[cursor_.apex].frame == frame) {
-        // The vowel's own opening, at least: the jaw down, the lips apart (FAPs 4 and 5 open
-        // towards negative values).
-        const Shape& s = shapes_[apex_[cursor_.apex].shape];
-        const double share = settings_.vowel_apex_share;
-        v[kJaw] = std::max(v[kJaw], share * s.target[kJaw]);
-        v[kTopLip] = std::min(v[kTopLip], share * s.target[kTopLip]);
-        v[kBottomLip] = std::min(v[kBottomLip], share * s.target[kBottomLip]);
+    if (!closing && settings_.vowel_apex_share > 0) {
+        // A vowel opens to its own shape at its apex frame (the one nearest its centre), and
+        // to a share of it that eases off as cos^2 over the frames around, out to a frame
+        // beyond its edges, so that the apex is a smooth bump, never a one-frame spike. The
+        // jaw goes down, the lips apart (FAPs 4 and 5 open towards negative values).
+        const bool at_apex = cursor_.apex < apex_.size() && apex_[cursor_.apex].frame == frame;
+        const double period = 1.0 / clock_.fps;
+        for (std::size_t j = r.begin; j < r.end; ++j) {
+            const Shape& s = shapes_[j];
+            if (s.phone_class != PhoneClass::vowel && s.phone_class != PhoneClass::rounded)
+                continue;
+            if (s.viseme < Viseme::aa) continue;
+            double w = 0;
+            if (at_apex && apex_[cursor_.apex].shape == j) {
+                w = 1;
+            } else {
+                const double half = (s.end - s.start) / 2 + period;
+                const double x = std::abs(t - s.centre) / half;
+                if (x >= 1) continue;
+                const double c = std::cos(std::numbers::pi / 2 * x);
+                w = c * c;
+            }
+            const double share = settings_.vowel_apex_share * w;
+            v[kJaw] = std::max(v[kJaw], share * s.target[kJaw]);
+            v[kTopLip] = std::min(v[kTopLip], share * s.target[kTopLip]);
+            v[kBottomLip] = std::min(v[kBottomLip], share * s.target[kBottomLip]);
+        }
     }
     if (closing) {
         double missing =
