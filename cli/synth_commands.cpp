@@ -144,6 +144,7 @@ int run_synth_command(const std::vector<std::string>& args) {
                    "at all. Input errors are reported as FILE:LINE:COL and exit with status 1."};
     UtteranceOptions uo;
     std::string out_path = "-", stream_name;
+    bool strict = false;
     std::vector<std::string> layer_modes;
     for (const LayerInfo* layer : layer_table())
         layer_modes.emplace_back(layer->default_mode);
@@ -157,7 +158,9 @@ int run_synth_command(const std::vector<std::string>& args) {
         "random seed, 0 to 18446744073709551615 (default: rng.seed of the model, 1)")(
         "name", po::value(&stream_name),
         "stream name in the header (default: the output file's name, or fapgen.fap on standard "
-        "output); with it, the bytes do not depend on where the stream is written");
+        "output); with it, the bytes do not depend on where the stream is written")(
+        "strict", po::bool_switch(&strict),
+        "input a layer can only guess at is an error, not a warning (a phone no table maps)");
     for (std::size_t i = 0; i < layer_table().size(); ++i) {
         const LayerInfo& layer = *layer_table()[i];
         cl.options.add_options()(
@@ -204,6 +207,7 @@ int run_synth_command(const std::vector<std::string>& args) {
         options.fps = fps;
         options.seed = seed.value_or(settings.seed);
         options.layers = layers;
+        options.strict = strict;
         Face face(utterance, settings, options, [&](const Diagnostic& d) {
             Diagnostic shown = d;
             if (shown.where.file.empty()) shown.where.file = uo.pw_path;

@@ -44,7 +44,10 @@ std::string render(const Diagnostic& d) {
     if (d.where.line > 0) out += fmt::format(":{}", d.where.line);
     if (d.where.line > 0 && d.where.column > 0) out += fmt::format(":{}", d.where.column);
     out += fmt::format(": {}: {}", severity_name(d.severity), d.message);
-    if (d.where.line > 0 && d.where.column > 0) {
+    // A caret past the end of an empty line points at nothing: a message about a place whose
+    // line is not at hand (a phone located in its timing file) is the location alone.
+    const bool no_line = d.source_line.empty() && d.where.column > 1;
+    if (d.where.line > 0 && d.where.column > 0 && !no_line) {
         constexpr std::size_t kShown = 200; // long lines are cut around the caret
         std::string_view line = d.source_line;
         std::size_t column = d.where.column;
