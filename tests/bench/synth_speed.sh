@@ -1,0 +1,77 @@
+#!/usr/bin/env bash
+# Synthesis speed of `fapgen synth` (head + lips, the defaults) on long inputs, against the
+# floor of reading the output back with `cat`. Prints figures; never asserts a time.
+#
+#   tests/bench/synth_speed.sh build/cli/fapgen [HOURS...]     (default: 1 10)
+#
+# The inputs are the bundled example (examples/victoria-peak.pw and .txt) repeated until the
+# utterance lasts HOURS hours, each copy's timing shifted by the example's length. Every
+# `fapgen synth` run is timed three times, each followed by `cat OUT > /dev/null`, and peak
+# memory comes from /usr/bin/time -v (Debian package `time`).
+set -euo pipefail
+
+if [[ $# -lt 1 ]]; then
+    echo "usage: $0 FAPGEN [HOURS...]" >&2
+    exit 2
+fi
+fapgen=$1
+shift
+hours=("$@")
+[[ ${#hours[@]} -eq 0 ]] && hours=(1 10)
+runs=${SYNTH_SPEED_RUNS:-3}
+
+if [[ ! -x $fapgen ]]; then
+    echo "$0: $fapgen is not an executable" >&2
+    exit 2
+fi
+if [[ ! -x /usr/bin/time ]]; then
+    echo "$0: /usr/bin/time is missing (Debian package 'time'): peak memory cannot be measured" >&2
+    exit 2
+fi
+here=$(cd "$(dirname "$0")" && pwd)
+examples=$here/../../examples
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+
+# Writes $work/hN.pw and $work/hN.txt: the example repeated for N hours.
+generate() {
+    local h=$1
+    local length
+    length=$(awk 'END { print $2 }' "$examples/victoria-peak.txt")
+    local copies
+    copies=$(awk -v h="$h" -v l="$length" 'BEGIN { n = h * 3600 / l; c = int(n); if (c < n) c++; print c }')
+    awk -v n="$copies" '!/^#/ && NF { line[++count] = $0 }
+        END { for (i = 0; i < n; i++) for (j = 1; j <= count; j++) print line[j] }' \
+        "$examples/victoria-peak.pw" >"$work/h$h.pw"
+    awk -v n="$copies" -v l="$length" -F '\t' '{ s[NR] = $1; e[NR] = $2; p[NR] = $3 }
+        END {
+            for (i = 0; i < n; i++)
+                for (j = 1; j <= NR; j++)
+                    printf "%.6f\t%.6f\t%s\n", s[j] + i * l, e[j] + i * l, p[j]
+        }' "$examples/victoria-peak.txt" >"$work/h$h.txt"
+}
+
+# Seconds since the epoch, with nanoseconds.
+now() { date +%s.%N; }
+
+printf '%-5s %-4s %10s %10s %14s %10s %12s\n' hours run "synth s" frames "frames/s" "cat s" "peak MB"
+for h in "${hours[@]}"; do
+    generate "$h"
+    out=$work/h$h.fap
+    for ((run = 1; run <= runs; run++)); do
+        start=$(now)
+        /usr/bin/time -v -o "$work/time.txt" "$fapgen" synth --pw "$work/h$h.pw" --timing "$work/h$h.txt" \
+            -o "$out" --name bench.fap
+        end=$(now)
+        cat_start=$(now)
+        cat "$out" >/dev/null
+        cat_end=$(now)
+        frames=$(head -n 1 "$out" | awk '{ print $4 }')
+        peak_kb=$(awk -F: '/Maximum resident set size/ { gsub(/ /, "", $2); print $2 }' "$work/time.txt")
+        awk -v h="$h" -v r="$run" -v s="$start" -v e="$end" -v f="$frames" \
+            -v cs="$cat_start" -v ce="$cat_end" -v kb="$peak_kb" 'BEGIN {
+                t = e - s
+                printf "%-5s %-4s %10.3f %10d %14.0f %10.3f %12.1f\n", h, r, t, f, f / t, ce - cs, kb / 1024
+            }'
+    done
+done
