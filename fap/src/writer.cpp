@@ -2,8 +2,10 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstring>
 #include <fmt/format.h>
 #include <stdexcept>
+#include <vector>
 
 namespace fapgen::fap {
 
@@ -32,11 +34,17 @@ struct Writer::Impl {
     WriteOptions options;
     WriteReport report;
     std::int64_t next_index = 0;
-    std::string buffer; // frames waiting to be written, flushed in blocks
-    Mask last_mask;     // the mask line of the last frame, kept: masks rarely change
+    Mask last_mask; // the mask line of the last frame, kept: masks rarely change
     std::string mask_line;
+    std::vector<int> low_level; // the low-level FAPs (3..68) last_mask animates, in order
     bool finished = false;
+    // Frames waiting to be written, flushed in blocks. A frame's two lines take at most
+    // kFrameMax characters: the mask line, the frame number, and a sign and 19 digits for each
+    // of at most 76 value tokens (66 FAPs, FAP 1 as 4 and FAP 2 as 6).
     static constexpr std::size_t kBlock = 1 << 16;
+    static constexpr std::size_t kFrameMax = 2 * kFapCount + 21 + 76 * 21 + 1;
+    std::vector<char> buffer = std::vector<char>(kBlock + kFrameMax);
+    char* end = buffer.data(); // where the next character goes
 
     Impl(std::ostream& o, Header h, WriteOptions opts)
         : out(o), header(std::move(h)), options(opts) {
@@ -54,7 +62,6 @@ struct Writer::Impl {
         out << fmt::format("{} {} {} {}\n", header.version, header.name,
                            format_frame_rate(header.frame_rate), header.frame_count);
         set_mask_line(Mask{});
-        buffer.reserve(kBlock + 4096);
     }
 
     void set_mask_line(const Mask& mask) {
@@ -65,18 +72,19 @@ struct Writer::Impl {
             mask_line += mask.test(fap) ? '1' : '0';
         }
         mask_line += '\n';
+        low_level.clear();
+        for (int fap = 3; fap <= kFapCount; ++fap)
+            if (mask.test(fap)) low_level.push_back(fap);
     }
 
     void put_int(std::int64_t v) {
-        char text[24];
-        text[0] = ' ';
-        auto [end, ec] = std::to_chars(text + 1, text + sizeof text, v);
-        buffer.append(text, static_cast<std::size_t>(end - text));
+        *end++ = ' ';
+        end = std::to_chars(end, end + 20, v).ptr;
     }
 
     void flush_buffer() {
-        out.write(buffer.data(), static_cast<std::streamsize>(buffer.size()));
-        buffer.clear();
+        out.write(buffer.data(), end - buffer.data());
+        end = buffer.data();
     }
 
     bool one_token_high_level() const {
@@ -84,7 +92,7 @@ struct Writer::Impl {
     }
 
     void put_value(double v) {
-        const double rounded = std::round(v);
+        const double rounded = round_value(v);
         if (!(std::abs(rounded) <= kMaxValue))
             throw std::invalid_argument(fmt::format(
                 "fap::Writer: value {} beyond the +/-{} that players read", v, kMaxValue));
@@ -103,10 +111,9 @@ struct Writer::Impl {
             ++report.high_level_narrowed;
         }
         if (!(mask == last_mask)) set_mask_line(mask);
-        buffer += mask_line;
-        char text[24];
-        auto [end, ec] = std::to_chars(text, text + sizeof text, next_index);
-        buffer.append(text, static_cast<std::size_t>(end - text));
+        std::memcpy(end, mask_line.data(), mask_line.size());
+        end += mask_line.size();
+        end = std::to_chars(end, end + 20, next_index).ptr;
         const bool narrow = one_token_high_level();
         if (mask.test(kVisemeFap)) {
             const Viseme& v = source.viseme;
@@ -125,10 +132,10 @@ struct Writer::Impl {
                      {e.select1, e.intensity1, e.select2, e.intensity2, e.init_face, e.def})
                     put_int(field);
         }
-        for (int fap = 3; fap <= kFapCount; ++fap)
-            if (mask.test(fap)) put_value(source.value(fap));
-        buffer += '\n';
-        if (buffer.size() >= kBlock) flush_buffer();
+        for (int fap : low_level)
+            put_value(source.value(fap));
+        *end++ = '\n';
+        if (static_cast<std::size_t>(end - buffer.data()) >= kBlock) flush_buffer();
         ++next_index;
     }
 

@@ -19,28 +19,35 @@ void FaceFrame::set_expression(const fap::Expression& e) {
 }
 
 void FaceFrame::clear() {
-    for (std::size_t fap = active_._Find_first(); fap < active_.size();
-         fap = active_._Find_next(fap))
-        values_[fap] = 0;
+    for (std::size_t i = 0; i < count_; ++i)
+        values_[order_[i]] = 0;
+    count_ = 0;
     active_.reset();
     viseme_.reset();
     expression_.reset();
 }
 
 void FaceFrame::to_frame(std::int64_t index, fap::Frame& out) const {
-    out = fap::Frame{};
+    // The mask first, then only the values that change: a face animates the same FAPs in most
+    // frames, so the frame before usually has exactly this mask.
+    if (!(active_ == mask_of_)) {
+        mask_ = fap::Mask{};
+        for (std::size_t i = 0; i < count_; ++i)
+            mask_.set(order_[i]);
+        mask_of_ = active_;
+    }
+    fap::Mask mask = mask_;
+    if (viseme_) mask.set(fap::kVisemeFap);
+    if (expression_) mask.set(fap::kExpressionFap);
+    if (!(mask == out.mask))
+        for (int fap = 3; fap <= fap::kFapCount; ++fap)
+            if (out.mask.test(fap) && !mask.test(fap)) out.set_value(fap, 0);
     out.index = index;
-    if (viseme_) {
-        out.mask.set(fap::kVisemeFap);
-        out.viseme = *viseme_;
-    }
-    if (expression_) {
-        out.mask.set(fap::kExpressionFap);
-        out.expression = *expression_;
-    }
-    for (std::size_t fap = active_._Find_first(); fap < active_.size();
-         fap = active_._Find_next(fap))
-        out.animate(static_cast<int>(fap), std::round(values_[fap]));
+    out.mask = mask;
+    out.viseme = viseme_ ? *viseme_ : fap::Viseme{};
+    out.expression = expression_ ? *expression_ : fap::Expression{};
+    for (std::size_t i = 0; i < count_; ++i)
+        out.set_value(order_[i], fap::round_value(values_[order_[i]]));
 }
 
 KnotCurve::KnotCurve(FrameClock clock, std::vector<Knot> knots)

@@ -5,6 +5,7 @@
 
 #include <array>
 #include <bitset>
+#include <cmath>
 #include <cstdint>
 #include <string>
 
@@ -77,6 +78,17 @@ struct Frame {
 private:
     std::array<double, kFapCount - 2> values_{};
 };
+
+// std::round(v) (halves away from zero), without the library call: for |v| < 2^52 the
+// truncation and the fraction it drops are exact, so the result is the same bit for bit.
+inline double round_value(double v) {
+    if (!(std::abs(v) < 4503599627370496.0)) return std::round(v); // 2^52, NaN, infinities
+    const auto whole = static_cast<std::int64_t>(v);
+    const double fraction = v - static_cast<double>(whole);
+    if (fraction >= 0.5) return static_cast<double>(whole + 1);
+    if (fraction <= -0.5) return static_cast<double>(whole - 1);
+    return whole == 0 ? std::copysign(0.0, v) : static_cast<double>(whole);
+}
 
 // Number of value tokens a frame's data line carries after its frame number, in the standard
 // layout (FAP 1 as 4 tokens, FAP 2 as 6) or the one-token-per-FAP layout some players use.

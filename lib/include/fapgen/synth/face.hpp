@@ -29,8 +29,12 @@ class FaceFrame {
 public:
     // Adds `value` (in the FAP's unit) to low-level FAP `fap` (3..68) and marks it animated.
     void add(int fap, double value) {
-        values_[static_cast<std::size_t>(fap)] += value;
-        active_.set(static_cast<std::size_t>(fap));
+        const auto i = static_cast<std::size_t>(fap);
+        if (!active_.test(i)) {
+            active_.set(i);
+            order_[count_++] = static_cast<std::uint8_t>(fap);
+        }
+        values_[i] += value;
     }
     // Sets the viseme (FAP 1) or expression (FAP 2) channel; a second writer is a logic error.
     void set_viseme(const fap::Viseme& v);
@@ -43,12 +47,20 @@ public:
 
     // Clears every channel, for the next frame.
     void clear();
-    // The frame as a stream frame: low-level values rounded to whole FAP units.
+    // The frame as a stream frame: low-level values rounded to whole FAP units. `out` is a new
+    // frame or one this function wrote before (FAPs it does not animate hold 0); it becomes
+    // what a new frame filled from this one would be, touching only the FAPs that change.
     void to_frame(std::int64_t index, fap::Frame& out) const;
 
 private:
     std::array<double, fap::kFapCount + 1> values_{};
     std::bitset<fap::kFapCount + 1> active_;
+    std::array<std::uint8_t, fap::kFapCount + 1> order_{}; // the active FAPs, as first added
+    std::size_t count_ = 0;
+    // The mask of the active low-level FAPs, kept for the next frame: most frames animate
+    // the same FAPs as the one before.
+    mutable std::bitset<fap::kFapCount + 1> mask_of_;
+    mutable fap::Mask mask_;
     std::optional<fap::Viseme> viseme_;
     std::optional<fap::Expression> expression_;
 };
