@@ -77,9 +77,24 @@ struct Writer::Impl {
             if (mask.test(fap)) low_level.push_back(fap);
     }
 
+    // " " and v in decimal, as std::to_chars writes it; values under 10000 (nearly all FAP
+    // values in MNS, MW and AU) without the general routine.
     void put_int(std::int64_t v) {
         *end++ = ' ';
-        end = std::to_chars(end, end + 20, v).ptr;
+        std::uint64_t u = static_cast<std::uint64_t>(v);
+        if (v < 0) {
+            *end++ = '-';
+            u = 0 - u;
+        }
+        if (u >= 10000) {
+            end = std::to_chars(end, end + 20, u).ptr;
+            return;
+        }
+        const auto digit = [](std::uint64_t d) { return static_cast<char>('0' + d); };
+        if (u >= 1000) *end++ = digit(u / 1000);
+        if (u >= 100) *end++ = digit(u / 100 % 10);
+        if (u >= 10) *end++ = digit(u / 10 % 10);
+        *end++ = digit(u % 10);
     }
 
     void flush_buffer() {

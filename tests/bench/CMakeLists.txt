@@ -6,6 +6,6 @@ fapgen_target_defaults(fap_io_bench)
 
 # The fast paths of the render loop agree with the plain computations they replace.
 add_executable(bench_fast_paths_tests fast_paths_test.cpp)
-target_link_libraries(bench_fast_paths_tests PRIVATE fapgen::synth GTest::gtest_main)
+target_link_libraries(bench_fast_paths_tests PRIVATE fapgen::synth fmt::fmt GTest::gtest_main)
 fapgen_target_defaults(bench_fast_paths_tests)
 gtest_discover_tests(bench_fast_paths_tests TEST_PREFIX bench. DISCOVERY_TIMEOUT 60)

@@ -1,14 +1,18 @@
 // The render loop's fast paths against the plain computations they stand for: the exact
 // rounding against std::round, a reused frame against a new one.
 #include "fapgen/fap/stream.hpp"
+#include "fapgen/fap/writer.hpp"
 #include "fapgen/synth/face.hpp"
 
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <limits>
 #include <random>
+#include <sstream>
+#include <string>
 #include <vector>
 
 namespace fapgen {
@@ -102,6 +106,41 @@ TEST(FaceFrame, ReusedFrameEqualsANewOneAsTheMaskChanges) {
         const fap::Frame want = plain_frame(face, k);
         ASSERT_EQ(reused, want) << "frame " << k;
     }
+}
+
+// Every value token as fmt writes the integer, across the digit counts and signs, with a mask
+// that changes between frames.
+TEST(Writer, WritesEachValueAsItsDecimalInteger) {
+    std::vector<std::int64_t> values;
+    for (std::int64_t v = -12000; v <= 12000; ++v)
+        values.push_back(v);
+    for (std::int64_t v : {99999LL, 100000LL, -100000LL, 123456789LL, 2147483647LL, -2147483647LL})
+        values.push_back(v);
+    const std::vector<int> faps{3, 19, 48, 68};
+    fap::Header header;
+    header.frame_count = static_cast<std::int64_t>((values.size() + 3) / 4);
+    std::ostringstream out;
+    fap::Writer writer(out, header);
+    std::string want = "2.1 fapgen 25 " + std::to_string(header.frame_count) + "\n";
+    for (std::int64_t k = 0; k < header.frame_count; ++k) {
+        fap::Frame f;
+        f.index = k;
+        std::string mask(2 * fap::kFapCount - 1, ' ');
+        for (int fap = 1; fap <= fap::kFapCount; ++fap)
+            mask[static_cast<std::size_t>(2 * (fap - 1))] = '0';
+        std::string data = std::to_string(k);
+        for (std::size_t i = 0; i < faps.size(); ++i) {
+            const std::size_t at = static_cast<std::size_t>(k) * 4 + i;
+            if (at >= values.size() || (k % 3 == 1 && i == 1)) continue;
+            f.animate(faps[i], static_cast<double>(values[at]));
+            mask[static_cast<std::size_t>(2 * (faps[i] - 1))] = '1';
+            data += fmt::format(" {}", values[at]);
+        }
+        writer.write(f);
+        want += mask + "\n" + data + "\n";
+    }
+    writer.finish();
+    EXPECT_EQ(out.str(), want);
 }
 
 } // namespace
