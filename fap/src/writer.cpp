@@ -107,6 +107,14 @@ struct Writer::Impl {
     }
 
     void put_value(double v) {
+        // Most values come already whole and in range: written as they are.
+        if (v >= -kMaxValue && v <= kMaxValue) {
+            const auto whole = static_cast<std::int64_t>(v);
+            if (static_cast<double>(whole) == v) {
+                put_int(whole);
+                return;
+            }
+        }
         const double rounded = round_value(v);
         if (!(std::abs(rounded) <= kMaxValue))
             throw std::invalid_argument(fmt::format(

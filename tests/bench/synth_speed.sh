@@ -54,24 +54,26 @@ generate() {
 # Seconds since the epoch, with nanoseconds.
 now() { date +%s.%N; }
 
-printf '%-5s %-4s %10s %10s %14s %10s %12s\n' hours run "synth s" frames "frames/s" "cat s" "peak MB"
+# "cpu s" is user + system time: on a shared machine it moves less than the wall time.
+printf '%-5s %-4s %10s %8s %10s %14s %10s %10s\n' hours run "synth s" "cpu s" frames "frames/s" "cat s" "peak MB"
 for h in "${hours[@]}"; do
     generate "$h"
     out=$work/h$h.fap
     for ((run = 1; run <= runs; run++)); do
         start=$(now)
-        /usr/bin/time -v -o "$work/time.txt" "$fapgen" synth --pw "$work/h$h.pw" --timing "$work/h$h.txt" \
-            -o "$out" --name bench.fap
+        /usr/bin/time -v -o "$work/time.txt" "$fapgen" synth --pw "$work/h$h.pw" \
+            --timing "$work/h$h.txt" --timing-format audacity -o "$out" --name bench.fap
         end=$(now)
         cat_start=$(now)
         cat "$out" >/dev/null
         cat_end=$(now)
         frames=$(head -n 1 "$out" | awk '{ print $4 }')
         peak_kb=$(awk -F: '/Maximum resident set size/ { gsub(/ /, "", $2); print $2 }' "$work/time.txt")
-        awk -v h="$h" -v r="$run" -v s="$start" -v e="$end" -v f="$frames" \
+        cpu=$(awk -F: '/User time|System time/ { sum += $2 } END { print sum }' "$work/time.txt")
+        awk -v h="$h" -v r="$run" -v s="$start" -v e="$end" -v c="$cpu" -v f="$frames" \
             -v cs="$cat_start" -v ce="$cat_end" -v kb="$peak_kb" 'BEGIN {
                 t = e - s
-                printf "%-5s %-4s %10.3f %10d %14.0f %10.3f %12.1f\n", h, r, t, f, f / t, ce - cs, kb / 1024
+                printf "%-5s %-4s %10.3f %8.2f %10d %14.0f %10.3f %10.1f\n", h, r, t, c, f, f / t, ce - cs, kb / 1024
             }'
     done
 done

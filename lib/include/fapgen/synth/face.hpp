@@ -30,10 +30,9 @@ public:
     // Adds `value` (in the FAP's unit) to low-level FAP `fap` (3..68) and marks it animated.
     void add(int fap, double value) {
         const auto i = static_cast<std::size_t>(fap);
-        if (!active_.test(i)) {
-            active_.set(i);
-            order_[count_++] = static_cast<std::uint8_t>(fap);
-        }
+        order_[count_] = static_cast<std::uint8_t>(fap); // kept only when the FAP is new
+        count_ += active_.test(i) ? 0 : 1;
+        active_.set(i);
         values_[i] += value;
     }
     // Sets the viseme (FAP 1) or expression (FAP 2) channel; a second writer is a logic error.
