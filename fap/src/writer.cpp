@@ -26,6 +26,24 @@ std::string format_frame_rate(double fps) {
     return fmt::format("{}", fps);
 }
 
+// Writes " " and v in decimal at p, as std::to_chars writes it, and returns the end; values
+// under 10000 (nearly all FAP values in MNS, MW and AU) without the general routine.
+inline char* put_token(char* p, std::int64_t v) {
+    *p++ = ' ';
+    std::uint64_t u = static_cast<std::uint64_t>(v);
+    if (v < 0) {
+        *p++ = '-';
+        u = 0 - u;
+    }
+    if (u >= 10000) return std::to_chars(p, p + 20, u).ptr;
+    const auto digit = [](std::uint64_t d) { return static_cast<char>('0' + d); };
+    if (u >= 1000) *p++ = digit(u / 1000);
+    if (u >= 100) *p++ = digit(u / 100 % 10);
+    if (u >= 10) *p++ = digit(u / 10 % 10);
+    *p++ = digit(u % 10);
+    return p;
+}
+
 } // namespace
 
 struct Writer::Impl {
@@ -77,25 +95,7 @@ struct Writer::Impl {
             if (mask.test(fap)) low_level.push_back(fap);
     }
 
-    // " " and v in decimal, as std::to_chars writes it; values under 10000 (nearly all FAP
-    // values in MNS, MW and AU) without the general routine.
-    void put_int(std::int64_t v) {
-        *end++ = ' ';
-        std::uint64_t u = static_cast<std::uint64_t>(v);
-        if (v < 0) {
-            *end++ = '-';
-            u = 0 - u;
-        }
-        if (u >= 10000) {
-            end = std::to_chars(end, end + 20, u).ptr;
-            return;
-        }
-        const auto digit = [](std::uint64_t d) { return static_cast<char>('0' + d); };
-        if (u >= 1000) *end++ = digit(u / 1000);
-        if (u >= 100) *end++ = digit(u / 100 % 10);
-        if (u >= 10) *end++ = digit(u / 10 % 10);
-        *end++ = digit(u % 10);
-    }
+    void put_int(std::int64_t v) { end = put_token(end, v); }
 
     void flush_buffer() {
         out.write(buffer.data(), end - buffer.data());
@@ -106,15 +106,8 @@ struct Writer::Impl {
         return options.target == Player::vreng || options.target == Player::greta_java;
     }
 
-    void put_value(double v) {
-        // Most values come already whole and in range: written as they are.
-        if (v >= -kMaxValue && v <= kMaxValue) {
-            const auto whole = static_cast<std::int64_t>(v);
-            if (static_cast<double>(whole) == v) {
-                put_int(whole);
-                return;
-            }
-        }
+    // A value that is not whole or not in range: rounded, or refused.
+    void put_rounded(double v) {
         const double rounded = round_value(v);
         if (!(std::abs(rounded) <= kMaxValue))
             throw std::invalid_argument(fmt::format(
@@ -155,9 +148,23 @@ struct Writer::Impl {
                      {e.select1, e.intensity1, e.select2, e.intensity2, e.init_face, e.def})
                     put_int(field);
         }
-        for (int fap : low_level)
-            put_value(source.value(fap));
-        *end++ = '\n';
+        // Most values come already whole and in range: written as they are.
+        char* p = end;
+        for (int fap : low_level) {
+            const double v = source.value(fap);
+            if (v >= -kMaxValue && v <= kMaxValue) {
+                const auto whole = static_cast<std::int64_t>(v);
+                if (static_cast<double>(whole) == v) {
+                    p = put_token(p, whole);
+                    continue;
+                }
+            }
+            end = p;
+            put_rounded(v);
+            p = end;
+        }
+        *p++ = '\n';
+        end = p;
         if (static_cast<std::size_t>(end - buffer.data()) >= kBlock) flush_buffer();
         ++next_index;
     }
