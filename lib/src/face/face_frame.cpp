@@ -1,6 +1,7 @@
 // A frame of the composed face, and the knot curves layers sample.
 #include "fapgen/synth/face.hpp"
 
+#include <bit>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -18,11 +19,21 @@ void FaceFrame::set_expression(const fap::Expression& e) {
     expression_ = e;
 }
 
+namespace {
+
+// Calls f(fap) for every FAP set in `bits` (an array of 64-bit words), in increasing order.
+template <class Bits, class F>
+void for_each_fap(const Bits& bits, F f) {
+    for (std::size_t w = 0; w < bits.size(); ++w)
+        for (std::uint64_t rest = bits[w]; rest != 0; rest &= rest - 1)
+            f(static_cast<int>(w * 64 + static_cast<std::size_t>(std::countr_zero(rest))));
+}
+
+} // namespace
+
 void FaceFrame::clear() {
-    for (std::size_t i = 0; i < count_; ++i)
-        values_[order_[i]] = 0;
-    count_ = 0;
-    active_.reset();
+    for_each_fap(active_, [&](int fap) { values_[static_cast<std::size_t>(fap)] = 0; });
+    active_ = {};
     viseme_.reset();
     expression_.reset();
 }
@@ -30,10 +41,9 @@ void FaceFrame::clear() {
 void FaceFrame::to_frame(std::int64_t index, fap::Frame& out) const {
     // The mask first, then only the values that change: a face animates the same FAPs in most
     // frames, so the frame before usually has exactly this mask.
-    if (!(active_ == mask_of_)) {
+    if (active_ != mask_of_) {
         mask_ = fap::Mask{};
-        for (std::size_t i = 0; i < count_; ++i)
-            mask_.set(order_[i]);
+        for_each_fap(active_, [&](int fap) { mask_.set(fap); });
         mask_of_ = active_;
     }
     fap::Mask mask = mask_;
@@ -46,8 +56,9 @@ void FaceFrame::to_frame(std::int64_t index, fap::Frame& out) const {
     out.mask = mask;
     out.viseme = viseme_ ? *viseme_ : fap::Viseme{};
     out.expression = expression_ ? *expression_ : fap::Expression{};
-    for (std::size_t i = 0; i < count_; ++i)
-        out.set_value(order_[i], fap::round_value(values_[order_[i]]));
+    for_each_fap(active_, [&](int fap) {
+        out.set_value(fap, fap::round_value(values_[static_cast<std::size_t>(fap)]));
+    });
 }
 
 KnotCurve::KnotCurve(FrameClock clock, std::vector<Knot> knots)

@@ -30,16 +30,17 @@ public:
     // Adds `value` (in the FAP's unit) to low-level FAP `fap` (3..68) and marks it animated.
     void add(int fap, double value) {
         const auto i = static_cast<std::size_t>(fap);
-        order_[count_] = static_cast<std::uint8_t>(fap); // kept only when the FAP is new
-        count_ += active_.test(i) ? 0 : 1;
-        active_.set(i);
         values_[i] += value;
+        active_[i / 64] |= std::uint64_t{1} << (i % 64);
     }
     // Sets the viseme (FAP 1) or expression (FAP 2) channel; a second writer is a logic error.
     void set_viseme(const fap::Viseme& v);
     void set_expression(const fap::Expression& e);
 
-    bool animates(int fap) const { return active_.test(static_cast<std::size_t>(fap)); }
+    bool animates(int fap) const {
+        const auto i = static_cast<std::size_t>(fap);
+        return (active_[i / 64] >> (i % 64) & 1) != 0;
+    }
     double value(int fap) const { return values_[static_cast<std::size_t>(fap)]; }
     const std::optional<fap::Viseme>& viseme() const { return viseme_; }
     const std::optional<fap::Expression>& expression() const { return expression_; }
@@ -53,12 +54,13 @@ public:
 
 private:
     std::array<double, fap::kFapCount + 1> values_{};
-    std::bitset<fap::kFapCount + 1> active_;
-    std::array<std::uint8_t, fap::kFapCount + 1> order_{}; // the active FAPs, as first added
-    std::size_t count_ = 0;
+    // The animated FAPs, bit `fap` of 64-bit words (FAP numbers 0..68), so that a frame is
+    // cleared and converted by visiting only them.
+    using FapBits = std::array<std::uint64_t, (fap::kFapCount + 64) / 64>;
+    FapBits active_{};
     // The mask of the active low-level FAPs, kept for the next frame: most frames animate
     // the same FAPs as the one before.
-    mutable std::bitset<fap::kFapCount + 1> mask_of_;
+    mutable FapBits mask_of_{};
     mutable fap::Mask mask_;
     std::optional<fap::Viseme> viseme_;
     std::optional<fap::Expression> expression_;
