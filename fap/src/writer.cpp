@@ -2,8 +2,10 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstring>
 #include <fmt/format.h>
 #include <stdexcept>
+#include <vector>
 
 namespace fapgen::fap {
 
@@ -24,6 +26,24 @@ std::string format_frame_rate(double fps) {
     return fmt::format("{}", fps);
 }
 
+// Writes " " and v in decimal at p, as std::to_chars writes it, and returns the end; values
+// under 10000 (nearly all FAP values in MNS, MW and AU) without the general routine.
+inline char* put_token(char* p, std::int64_t v) {
+    *p++ = ' ';
+    std::uint64_t u = static_cast<std::uint64_t>(v);
+    if (v < 0) {
+        *p++ = '-';
+        u = 0 - u;
+    }
+    if (u >= 10000) return std::to_chars(p, p + 20, u).ptr;
+    const auto digit = [](std::uint64_t d) { return static_cast<char>('0' + d); };
+    if (u >= 1000) *p++ = digit(u / 1000);
+    if (u >= 100) *p++ = digit(u / 100 % 10);
+    if (u >= 10) *p++ = digit(u / 10 % 10);
+    *p++ = digit(u % 10);
+    return p;
+}
+
 } // namespace
 
 struct Writer::Impl {
@@ -32,11 +52,17 @@ struct Writer::Impl {
     WriteOptions options;
     WriteReport report;
     std::int64_t next_index = 0;
-    std::string buffer; // frames waiting to be written, flushed in blocks
-    Mask last_mask;     // the mask line of the last frame, kept: masks rarely change
+    Mask last_mask; // the mask line of the last frame, kept: masks rarely change
     std::string mask_line;
+    std::vector<int> low_level; // the low-level FAPs (3..68) last_mask animates, in order
     bool finished = false;
+    // Frames waiting to be written, flushed in blocks. A frame's two lines take at most
+    // kFrameMax characters: the mask line, the frame number, and a sign and 19 digits for each
+    // of at most 76 value tokens (66 FAPs, FAP 1 as 4 and FAP 2 as 6).
     static constexpr std::size_t kBlock = 1 << 16;
+    static constexpr std::size_t kFrameMax = 2 * kFapCount + 21 + 76 * 21 + 1;
+    std::vector<char> buffer = std::vector<char>(kBlock + kFrameMax);
+    char* end = buffer.data(); // where the next character goes
 
     Impl(std::ostream& o, Header h, WriteOptions opts)
         : out(o), header(std::move(h)), options(opts) {
@@ -54,7 +80,6 @@ struct Writer::Impl {
         out << fmt::format("{} {} {} {}\n", header.version, header.name,
                            format_frame_rate(header.frame_rate), header.frame_count);
         set_mask_line(Mask{});
-        buffer.reserve(kBlock + 4096);
     }
 
     void set_mask_line(const Mask& mask) {
@@ -65,26 +90,25 @@ struct Writer::Impl {
             mask_line += mask.test(fap) ? '1' : '0';
         }
         mask_line += '\n';
+        low_level.clear();
+        for (int fap = 3; fap <= kFapCount; ++fap)
+            if (mask.test(fap)) low_level.push_back(fap);
     }
 
-    void put_int(std::int64_t v) {
-        char text[24];
-        text[0] = ' ';
-        auto [end, ec] = std::to_chars(text + 1, text + sizeof text, v);
-        buffer.append(text, static_cast<std::size_t>(end - text));
-    }
+    void put_int(std::int64_t v) { end = put_token(end, v); }
 
     void flush_buffer() {
-        out.write(buffer.data(), static_cast<std::streamsize>(buffer.size()));
-        buffer.clear();
+        out.write(buffer.data(), end - buffer.data());
+        end = buffer.data();
     }
 
     bool one_token_high_level() const {
         return options.target == Player::vreng || options.target == Player::greta_java;
     }
 
-    void put_value(double v) {
-        const double rounded = std::round(v);
+    // A value that is not whole or not in range: rounded, or refused.
+    void put_rounded(double v) {
+        const double rounded = round_value(v);
         if (!(std::abs(rounded) <= kMaxValue))
             throw std::invalid_argument(fmt::format(
                 "fap::Writer: value {} beyond the +/-{} that players read", v, kMaxValue));
@@ -103,10 +127,9 @@ struct Writer::Impl {
             ++report.high_level_narrowed;
         }
         if (!(mask == last_mask)) set_mask_line(mask);
-        buffer += mask_line;
-        char text[24];
-        auto [end, ec] = std::to_chars(text, text + sizeof text, next_index);
-        buffer.append(text, static_cast<std::size_t>(end - text));
+        std::memcpy(end, mask_line.data(), mask_line.size());
+        end += mask_line.size();
+        end = std::to_chars(end, end + 20, next_index).ptr;
         const bool narrow = one_token_high_level();
         if (mask.test(kVisemeFap)) {
             const Viseme& v = source.viseme;
@@ -125,10 +148,24 @@ struct Writer::Impl {
                      {e.select1, e.intensity1, e.select2, e.intensity2, e.init_face, e.def})
                     put_int(field);
         }
-        for (int fap = 3; fap <= kFapCount; ++fap)
-            if (mask.test(fap)) put_value(source.value(fap));
-        buffer += '\n';
-        if (buffer.size() >= kBlock) flush_buffer();
+        // Most values come already whole and in range: written as they are.
+        char* p = end;
+        for (int fap : low_level) {
+            const double v = source.value(fap);
+            if (v >= -kMaxValue && v <= kMaxValue) {
+                const auto whole = static_cast<std::int64_t>(v);
+                if (static_cast<double>(whole) == v) {
+                    p = put_token(p, whole);
+                    continue;
+                }
+            }
+            end = p;
+            put_rounded(v);
+            p = end;
+        }
+        *p++ = '\n';
+        end = p;
+        if (static_cast<std::size_t>(end - buffer.data()) >= kBlock) flush_buffer();
         ++next_index;
     }
 

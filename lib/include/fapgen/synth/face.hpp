@@ -29,26 +29,39 @@ class FaceFrame {
 public:
     // Adds `value` (in the FAP's unit) to low-level FAP `fap` (3..68) and marks it animated.
     void add(int fap, double value) {
-        values_[static_cast<std::size_t>(fap)] += value;
-        active_.set(static_cast<std::size_t>(fap));
+        const auto i = static_cast<std::size_t>(fap);
+        values_[i] += value;
+        active_[i / 64] |= std::uint64_t{1} << (i % 64);
     }
     // Sets the viseme (FAP 1) or expression (FAP 2) channel; a second writer is a logic error.
     void set_viseme(const fap::Viseme& v);
     void set_expression(const fap::Expression& e);
 
-    bool animates(int fap) const { return active_.test(static_cast<std::size_t>(fap)); }
+    bool animates(int fap) const {
+        const auto i = static_cast<std::size_t>(fap);
+        return (active_[i / 64] >> (i % 64) & 1) != 0;
+    }
     double value(int fap) const { return values_[static_cast<std::size_t>(fap)]; }
     const std::optional<fap::Viseme>& viseme() const { return viseme_; }
     const std::optional<fap::Expression>& expression() const { return expression_; }
 
     // Clears every channel, for the next frame.
     void clear();
-    // The frame as a stream frame: low-level values rounded to whole FAP units.
+    // The frame as a stream frame: low-level values rounded to whole FAP units. `out` is a new
+    // frame or one this function wrote before (FAPs it does not animate hold 0); it becomes
+    // what a new frame filled from this one would be, touching only the FAPs that change.
     void to_frame(std::int64_t index, fap::Frame& out) const;
 
 private:
     std::array<double, fap::kFapCount + 1> values_{};
-    std::bitset<fap::kFapCount + 1> active_;
+    // The animated FAPs, bit `fap` of 64-bit words (FAP numbers 0..68), so that a frame is
+    // cleared and converted by visiting only them.
+    using FapBits = std::array<std::uint64_t, (fap::kFapCount + 64) / 64>;
+    FapBits active_{};
+    // The mask of the active low-level FAPs, kept for the next frame: most frames animate
+    // the same FAPs as the one before.
+    mutable FapBits mask_of_{};
+    mutable fap::Mask mask_;
     std::optional<fap::Viseme> viseme_;
     std::optional<fap::Expression> expression_;
 };
