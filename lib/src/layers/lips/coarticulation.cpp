@@ -391,8 +391,9 @@ void LipTrack::sample(std::int64_t frame, LipFrame& out) const {
     const bool closing = in_ranges(closure_, cursor_.closure, frame);
     if (!closing && settings_.vowel_apex_share > 0) {
         // A vowel opens to its own shape at its apex frame (the one nearest its centre), and
-        // to a share of it that eases off as cos^2 over the frames around, out to a frame
-        // beyond its edges, so that the apex is a smooth bump, never a one-frame spike. The
+        // to a share of it that eases off as (1 - x^2)^2 over the frames around (x the distance
+        // from the centre over half the vowel plus a frame), so that the apex is a smooth bump,
+        // never a one-frame spike. The
         // jaw goes down, the lips apart (FAPs 4 and 5 open towards negative values).
         const bool at_apex = cursor_.apex < apex_.size() && apex_[cursor_.apex].frame == frame;
         const double period = 1.0 / clock_.fps;
@@ -408,7 +409,7 @@ void LipTrack::sample(std::int64_t frame, LipFrame& out) const {
                 const double half = (s.end - s.start) / 2 + period;
                 const double x = std::abs(t - s.centre) / half;
                 if (x >= 1) continue;
-                const double c = std::cos(std::numbers::pi / 2 * x);
+                const double c = 1 - x * x;
                 w = c * c;
             }
             const double share = settings_.vowel_apex_share * w;

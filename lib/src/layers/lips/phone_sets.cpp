@@ -759,6 +759,10 @@ PhoneSet choose_phone_set(const PhoneOrigin& origin, Language language,
 }
 
 PhoneSet choose_phone_set(const Utterance& u) {
+    // The origin alone decides for Polly, Azure and split syllables: no labels to look at.
+    if (u.phone_origin.format == "polly" || u.phone_origin.format == "azure" ||
+        !u.phone_origin.from_timing())
+        return choose_phone_set(u.phone_origin, u.language, {});
     std::vector<Phone> phones;
     phones.reserve(u.phones.size());
     for (const Timed<Phone>& p : u.phones)

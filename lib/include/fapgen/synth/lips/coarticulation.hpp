@@ -206,7 +206,8 @@ struct LipSettings {
     double outer_lower_lip_share = 0.5;
     // Vowel apex: on the frame nearest a vowel's centre the mouth is at least this share of the
     // vowel's own opening (jaw, upper and lower lip), as a vowel's apex key in Greta's lip model
-    // holds its target; 1 makes every open vowel reach the table's widest opening however its
+    // holds its target (and less of it on the frames around, easing off); 1 makes every open
+    // vowel reach the table's widest opening however its
     // neighbours pull, 0 leaves the blend alone. A bilabial's closure frame keeps its closure.
     double vowel_apex_share = 1.0;
 
