@@ -27,6 +27,10 @@ std::optional<Ticks> parse_seconds(std::string_view s);
 // Ticks as seconds, shortest exact decimal ("0.25", "12").
 std::string format_seconds(Ticks ticks);
 
+// ASCII letters in lower or upper case; other bytes (UTF-8 included) unchanged.
+std::string lower(std::string_view s);
+std::string upper(std::string_view s);
+
 // Reads a line without its LF or CRLF; false at the end of the stream.
 bool read_line(std::istream& in, std::string& line);
 

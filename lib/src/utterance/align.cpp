@@ -10,12 +10,8 @@
 namespace fapgen::synth {
 namespace {
 
-std::string lower(std::string_view s) {
-    std::string out(s);
-    for (char& c : out)
-        c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    return out;
-}
+using text::lower;
+using text::upper;
 
 // A timing label names a syllable when its letters match and its tone digit, if any, too.
 bool label_matches(std::string_view label, const Syllable& syllable) {

@@ -14,6 +14,16 @@ namespace fapgen::synth::lips {
 
 namespace {
 
+// How far time t lies outside a shape's interval (0 inside it), and on which side: 0 before
+// it (anticipation), 1 after it (carry-over).
+template <class Shape>
+double distance_outside(const Shape& s, double t, std::size_t& side) {
+    side = t >= s.end ? 1 : 0;
+    if (t < s.start) return s.start - t;
+    if (t >= s.end) return t - s.end;
+    return 0;
+}
+
 // A closure frame keeps this much more than the margin so that the rule still holds after
 // each of FAPs 3, 4 and 5 is rounded to a whole FAP unit (at most half a unit each).
 constexpr double kRoundingAllowance = 1.5;
@@ -348,14 +358,8 @@ void LipTrack::sample(std::int64_t frame, LipFrame& out) const {
     std::array<double, kLipGroupCount> weight{};
     for (std::size_t j = r.begin; j < r.end; ++j) {
         const Shape& s = shapes_[j];
-        double distance = 0;
         std::size_t side = 0;
-        if (t < s.start)
-            distance = s.start - t;
-        else if (t >= s.end) {
-            distance = t - s.end;
-            side = 1;
-        }
+        const double distance = distance_outside(s, t, side);
         if (distance >= window_) continue;
         const auto& params = params_[static_cast<std::size_t>(s.phone_class)];
         std::array<double, kLipGroupCount> d;
@@ -462,14 +466,8 @@ VisemeValue LipTrack::viseme(std::int64_t frame) const {
         const int v = static_cast<int>(s.viseme);
         if ((v == from_viseme || v == to_viseme) && !(has_from && j == from - 1) && j != to)
             continue;
-        double distance = 0;
         std::size_t side = 0;
-        if (t < s.start)
-            distance = s.start - t;
-        else if (t >= s.end) {
-            distance = t - s.end;
-            side = 1;
-        }
+        const double distance = distance_outside(s, t, side);
         weight[static_cast<std::size_t>(v)] +=
             dominance(params_[static_cast<std::size_t>(s.phone_class)][opening][side], distance);
     }

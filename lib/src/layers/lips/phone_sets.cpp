@@ -4,6 +4,7 @@
 // Azure (zh-HK, zh-CN) and Polly (cmn-CN), as docs/phone-sets.md lists them.
 #include "fapgen/synth/lips/phone_sets.hpp"
 
+#include "common/text.hpp"
 #include "fapgen/synth/phone_grouping.hpp"
 #include "fapgen/synth/timing.hpp"
 
@@ -17,6 +18,9 @@
 
 namespace fapgen::synth::lips {
 namespace {
+
+using text::lower;
+using text::upper;
 
 using PC = PhoneClass;
 
@@ -470,20 +474,6 @@ const PhoneMouth* lookup(PhoneSet set, std::string_view label) {
 
 PhoneMouth pause_mouth() {
     return {{{Viseme::sil, 1.0, 1.0}}, PhoneClass::pause, false, false};
-}
-
-std::string lower(std::string_view s) {
-    std::string out(s);
-    for (char& c : out)
-        c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    return out;
-}
-
-std::string upper(std::string_view s) {
-    std::string out(s);
-    for (char& c : out)
-        c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-    return out;
 }
 
 bool is_silence(PhoneSet set, std::string_view label) {

@@ -60,12 +60,7 @@ Ticks ticks_member(const json_line::Member& m, std::string_view name, const Sour
 }
 
 Event read_event(const SourceText& source, std::size_t n) {
-    json_line::ParseResult parsed = json_line::parse_object(source.line(n));
-    if (!parsed.object)
-        throw source.error(n, parsed.error.column, 1,
-                           parsed.error.column > source.line(n).size() ? "truncated" : "bad-json",
-                           parsed.error.message);
-    const json_line::Object& o = *parsed.object;
+    const json_line::Object o = json_object_at(source, n);
     const std::string& line = source.line(n);
     Event e;
     e.line = n;

@@ -3,6 +3,8 @@
 // syllable, with backtracking where one notation's sequence is a prefix of another's.
 #include "fapgen/synth/phone_grouping.hpp"
 
+#include "common/text.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cctype>
@@ -12,6 +14,9 @@
 
 namespace fapgen::synth {
 namespace {
+
+using text::lower;
+using text::upper;
 
 using Sequence = std::vector<std::string>;
 
@@ -372,20 +377,6 @@ std::vector<Candidate> pinyin_candidates(const SyllableParts& parts, std::string
 }
 
 // ---- matching ------------------------------------------------------------------------------
-
-std::string lower(std::string_view s) {
-    std::string out(s);
-    for (char& c : out)
-        c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    return out;
-}
-
-std::string upper(std::string_view s) {
-    std::string out(s);
-    for (char& c : out)
-        c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-    return out;
-}
 
 // A label without espeak-ng's stress marks.
 std::string_view without_stress(std::string_view label) {

@@ -57,12 +57,7 @@ const json_line::Value& required(const json_line::Object& o, std::string_view ke
 }
 
 Mark read_mark(const SourceText& source, std::size_t n) {
-    json_line::ParseResult parsed = json_line::parse_object(source.line(n));
-    if (!parsed.object)
-        throw source.error(n, parsed.error.column, 1,
-                           parsed.error.column > source.line(n).size() ? "truncated" : "bad-json",
-                           parsed.error.message);
-    const json_line::Object& o = *parsed.object;
+    const json_line::Object o = json_object_at(source, n);
     Mark mark;
     mark.line = n;
     const json_line::Value& type = required(o, "type", json_line::Value::Kind::string, source, n);

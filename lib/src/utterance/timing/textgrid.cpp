@@ -1,6 +1,7 @@
 // Praat TextGrids in the long and the short text form. Both are read as Praat itself reads
 // text files: a sequence of numbers, "strings" and <flags>, with everything else (the long
 // form's `xmin =`, `item [1]:`, `intervals: size =`) skipped as labels.
+#include "common/text.hpp"
 #include "timing_readers.hpp"
 #include "timing_text.hpp"
 
@@ -12,6 +13,9 @@
 
 namespace fapgen::synth {
 namespace {
+
+using text::lower;
+using text::upper;
 
 using namespace timing_text;
 
@@ -144,13 +148,6 @@ struct Tier {
     bool intervals = true;
     std::vector<TierItem> items;
 };
-
-std::string lower(std::string_view s) {
-    std::string out(s);
-    for (char& c : out)
-        c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    return out;
-}
 
 bool name_in(std::string_view name, std::initializer_list<std::string_view> names) {
     std::string l = lower(trim(name));

@@ -122,6 +122,15 @@ std::string late_time_message(std::string_view label, Ticks time, std::string_vi
                        seconds_text(options.latest_time), label, seconds_text(time), unit);
 }
 
+json_line::Object json_object_at(const SourceText& source, std::size_t n) {
+    json_line::ParseResult parsed = json_line::parse_object(source.line(n));
+    if (!parsed.object)
+        throw source.error(n, parsed.error.column, 1,
+                           parsed.error.column > source.line(n).size() ? "truncated" : "bad-json",
+                           parsed.error.message);
+    return std::move(*parsed.object);
+}
+
 void add_segment(Timing& timing, Ticks start, Ticks end, std::string label,
                  const SourceText& source, std::size_t line, std::size_t label_column) {
     TimedSegment segment;

@@ -4,6 +4,7 @@
 
 #include "common/text.hpp"
 #include "fapgen/synth/timing.hpp"
+#include "json_line.hpp"
 
 #include <istream>
 #include <optional>
@@ -57,6 +58,10 @@ std::string late_time_message(std::string_view label, Ticks time, std::string_vi
                               const TimingOptions& options);
 
 // Adds a segment, keeping the label's column as `where` (pairing messages point at labels).
+// Line n of a JSON-lines file as one object; throws at the column where it stops being one
+// ("truncated" past the end of the line, "bad-json" elsewhere).
+json_line::Object json_object_at(const SourceText& source, std::size_t n);
+
 void add_segment(Timing& timing, Ticks start, Ticks end, std::string label,
                  const SourceText& source, std::size_t line, std::size_t label_column);
 
