@@ -27,12 +27,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// The documented defaults (docs/lips.md), used as long as `fapgen model` does
-// not print the lip settings (it prints the head model's only): the closure margin (MNS), the aa
-// viseme's jaw opening, the widest of the table (MNS), and the visual lead (frames; "frame k shows
-// audio time (k + 1) / fps").
-constexpr double kDocumentedClosureMargin = 20;
-constexpr double kDocumentedWidestJaw = 260;
+// The closure margin and the aa viseme's jaw opening (the widest of the table) are read from
+// what `fapgen model` prints; the visual lead is the documented one (docs/lips.md: "frame k
+// shows audio time (k + 1) / fps").
 constexpr double kLeadFrames = 1;
 
 // The lip FAPs of `--lips fap` (README, docs/lips.md "The FAPs written").
@@ -384,21 +381,30 @@ std::vector<fapgen::fap::Frame> read_stream(const fs::path& file) {
     return frames;
 }
 
-// A setting of `fapgen model`'s output (`key = value`), when it prints it.
-std::optional<double> model_setting(const std::string& key) {
+// A number `fapgen model` prints (TOML): `key` is "TABLE.NAME", found as `NAME = VALUE` under
+// `[TABLE]`. The test stops when the model does not print it.
+double model_setting(const std::string& key) {
     static const std::string text = fapgen({"model"}, "model").out;
-    std::string k = std::regex_replace(key, std::regex(R"(\.)"), R"(\.)");
-    std::smatch m;
-    std::regex re("(^|\\n)[ \\t]*(lips\\.)?" + k + "[ \\t]*[=:][ \\t]*(-?[0-9.]+)");
-    if (std::regex_search(text, m, re)) return std::stod(m[3]);
-    return std::nullopt;
+    const std::string table = "[" + key.substr(0, key.rfind('.')) + "]";
+    const std::string name = key.substr(key.rfind('.') + 1);
+    std::istringstream in(text);
+    std::string line, current;
+    while (std::getline(in, line)) {
+        if (!line.empty() && line[0] == '[') current = line;
+        std::smatch m;
+        if (current == table &&
+            std::regex_search(line, m, std::regex("^" + name + " = (-?[0-9.]+)")))
+            return std::stod(m[1]);
+    }
+    ADD_FAILURE() << "fapgen model prints no " << key;
+    return 0;
 }
 
 double closure_margin() {
-    return model_setting("closure.margin").value_or(kDocumentedClosureMargin);
+    return model_setting("lips.closure.margin");
 }
 double widest_jaw() {
-    return model_setting("targets.aa.open_jaw").value_or(kDocumentedWidestJaw);
+    return model_setting("lips.targets.aa.open_jaw");
 }
 
 // The audio time (ms) frame k shows, the lead taken into account.
@@ -540,10 +546,11 @@ TEST(LipStreams, EveryBilabialSyllableCloses) {
 
 TEST(LipStreams, OpenVowelsReachTheWidestJaw) {
     // Every Jyutping aa and Pinyin a syllable, fast ones included, opens the jaw to at least
-    // 95 % of the table's widest opening (the aa target) on some frame showing it. (Without the
+    // the table's widest opening (the aa target; half a unit for the rounding to whole FAP
+    // units) on some frame showing it. (Without the
     // vowel-apex rule, 25 of the 37 of 160 ms or more stayed at 59-94 %: the neighbouring
     // consonants held the blend down.)
-    double target = 0.95 * widest_jaw();
+    double target = widest_jaw() - 0.5;
     for (const Input& in : inputs()) {
         auto frames = read_stream(synth(in, "fap"));
         std::size_t checked = 0;
@@ -803,18 +810,28 @@ TEST(LipStreams, ClosuresFallInTheBilabialSyllablesThroughFapgenSpeak) {
     GTEST_SKIP() << "fapgen-speak is not built";
 #else
     for (const Input& in : inputs()) {
-        fs::path timing = work_dir() / (in.u.name + "-speak.txt");
+        // The synthesis reads fapgen-speak's TextGrid (syllables with espeak-ng's phones); the
+        // test takes the syllables' times from the same speech printed as Audacity labels
+        // (espeak-ng speaks the same text the same way).
+        fs::path timing = work_dir() / (in.u.name + "-speak.TextGrid");
+        fs::path labels = work_dir() / (in.u.name + "-speak.txt");
         fs::path wav = work_dir() / (in.u.name + "-speak.wav");
-        Process r = run(FAPGEN_SPEAK_BIN,
-                        {"--pw", in.pw.string(), "--lang", lang_key(in.u.lang), "--wav",
-                         wav.string(), "--timing-format", "audacity"},
-                        in.u.name + "-speak");
+        Process r =
+            run(FAPGEN_SPEAK_BIN,
+                {"--pw", in.pw.string(), "--lang", lang_key(in.u.lang), "--wav", wav.string()},
+                in.u.name + "-speak");
         ASSERT_EQ(r.status, 0) << r.err;
         { std::ofstream(timing) << r.out; }
+        Process a = run(FAPGEN_SPEAK_BIN,
+                        {"--pw", in.pw.string(), "--lang", lang_key(in.u.lang), "--wav",
+                         wav.string(), "--timing-format", "audacity"},
+                        in.u.name + "-speak-labels");
+        ASSERT_EQ(a.status, 0) << a.err;
+        { std::ofstream(labels) << a.out; }
         std::vector<std::size_t> sizes;
         for (const auto& w : in.u.words)
             sizes.push_back(w.size());
-        Utterance spoken = read_audacity(timing, in.u.name + "-speak", in.u.lang, in.u.fps, sizes);
+        Utterance spoken = read_audacity(labels, in.u.name + "-speak", in.u.lang, in.u.fps, sizes);
         std::vector<Syllable> syl = spoken.syllables();
         ASSERT_EQ(syl.size(), in.u.syllables().size()) << r.out;
         std::set<std::size_t> expected;

@@ -93,7 +93,7 @@ TimedWord SyllableClock::place(ProsodicWord word) {
         timed.syllables.push_back(segment.time);
         if (segment.phones.empty()) ++syllables_without_phones_;
         for (const TimedPhone& p : segment.phones)
-            if (p.time.end > p.time.start)
+            if (p.time.end >= p.time.start) // a final stop of 0 ms still closes the lips
                 phones_.push_back(p.time, Phone{p.label, p.where, syllables_placed_});
         ++syllables_placed_;
     }

@@ -799,7 +799,10 @@ Timeline<MouthShape> mouth_shapes(const Utterance& u, PhoneSet set, const Diagno
                     : time.start + static_cast<Ticks>(std::llround(
                                        cumulative * static_cast<double>(time.duration())));
             step_end = std::clamp(step_end, step_start, time.end);
-            if (step_end > step_start) {
+            // A phone of no duration (espeak-ng's unreleased final stops) keeps one shape of
+            // none, so that its closure still shows.
+            const bool instant = time.duration() == 0 && k + 1 == mouth->steps.size();
+            if (step_end > step_start || instant) {
                 MouthShape shape;
                 shape.viseme = step.viseme;
                 shape.amplitude = step.amplitude;

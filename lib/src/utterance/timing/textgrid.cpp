@@ -246,7 +246,8 @@ const Tier& choose_tier(const std::vector<Tier>& tiers, const TimingOptions& opt
 }
 
 // A syllable tier read with a phone tier beside it (as fapgen-speak and aligners write them):
-// each spoken phone belongs to the syllable that holds its midpoint, for lip synchronisation.
+// each spoken phone belongs to the syllable that holds its midpoint, for lip synchronisation;
+// a phone of no duration (espeak-ng's unreleased final -p -t -k) to the syllable it ends.
 void attach_phones(Timing& timing, const std::vector<Tier>& tiers, const Tier& chosen,
                    const SourceText& source) {
     const Tier* phones = nullptr;
@@ -258,8 +259,8 @@ void attach_phones(Timing& timing, const std::vector<Tier>& tiers, const Tier& c
     if (!phones) return;
     std::size_t s = 0;
     for (const TierItem& p : phones->items) {
-        if (p.time.empty() || is_silence_label(p.text)) continue;
-        const Ticks mid = p.time.midpoint();
+        if (p.time.end < p.time.start || is_silence_label(p.text)) continue;
+        const Ticks mid = p.time.duration() == 0 ? p.time.start - 1 : p.time.midpoint();
         while (s < timing.segments.size() && timing.segments[s].time.end <= mid)
             ++s;
         if (s == timing.segments.size()) break;
