@@ -13,8 +13,9 @@ namespace {
 
 constexpr std::array<Command, 7> kCommands{{
     {"synth", "write a .fap stream from a prosodic-word annotation and its timing", run_synth},
-    {"analyze", "measure the head nods of a stream per prosodic word", run_analyze},
-    {"model", "print the head-movement model's settings with their sources", run_model},
+    {"analyze", "measure a stream's head nods per prosodic word and its lips per syllable",
+     run_analyze},
+    {"model", "print the model's settings (head and lips) with their sources", run_model},
     {"validate", "check .fap files and report what each player would fail on", run_validate},
     {"info", "summarise a .fap stream: header, FAPs present, value ranges", run_info},
     {"convert", "rewrite a .fap stream in the most compatible form", run_convert},

@@ -60,7 +60,7 @@ struct UtteranceOptions {
         cl.options.add_options()("pw", po::value(&pw_path),
                                  "prosodic-word annotation (.pw, see docs/pw-format.md)")(
             "timing", po::value(&timing_path),
-            "syllable timing ('-' is standard input); without it every syllable lasts "
+            "syllable or phone timing ('-' is standard input); without it every syllable lasts "
             "timing.nominal_syllable (0.2 s)")(
             "timing-format", po::value(&timing_format)->default_value("auto"),
             ("timing format: auto (detected) or one of " + timing_format_keys()).c_str())(
@@ -135,13 +135,17 @@ int run_synth_command(const std::vector<std::string>& args) {
     CommandLine cl{"synth",
                    "fapgen synth --pw ANNOTATION [--timing TIMING|-] [-o OUT.fap|-] "
                    "[--lang yue|cmn] [--fps N] [--seed N] [--head prosodic|random|none] "
-                   "[--model FILE]",
-                   "Writes a .fap stream whose head_pitch (FAP 48) nods once per prosodic word, "
-                   "by the sine model of Zhang, Wu, Meng and Cai (docs/model.md): Amp and Avg "
-                   "by the PW's (P,A), the lowest point on the stressed, else falling-tone, else "
-                   "first syllable. The stream is in the form every known player reads; it goes "
-                   "to standard output unless -o names a file, which is complete or not written "
-                   "at all. Input errors are reported as FILE:LINE:COL and exit with status 1."};
+                   "[--lips fap|viseme|both|none] [--model FILE] [--strict] [--tier NAME] "
+                   "[--name NAME]",
+                   "Writes a .fap stream of a face in layers: the lips move with the phones "
+                   "(docs/lips.md), and head_pitch (FAP 48) nods once per prosodic word by the "
+                   "sine model of Zhang, Wu, Meng and Cai (docs/model.md): Amp and Avg by the "
+                   "PW's (P,A), the lowest point on the stressed, else falling-tone, else first "
+                   "syllable. With the default --lips fap the stream is in the form every known "
+                   "player reads (--lips viseme and both keep FAP 1, for the players that show "
+                   "it). It goes to standard output unless -o names a file, which is complete or "
+                   "not written at all. Input errors are reported as FILE:LINE:COL and exit with "
+                   "status 1."};
     UtteranceOptions uo;
     std::string out_path = "-", stream_name;
     bool strict = false;
@@ -676,10 +680,10 @@ int run_analyze_command(const std::vector<std::string>& args) {
 int run_model_command(const std::vector<std::string>& args) {
     CommandLine cl{
         "model", "fapgen model [--model FILE]",
-        "Prints the head-movement model's settings in the TOML form --model reads, "
-        "each with a comment saying where its number comes from (a table of the "
-        "paper, or fapgen's decision where it is silent). With --model, prints that file's "
-        "settings merged over the defaults."};
+        "Prints the model's settings, the head's under [head] and the lips' under [lips], in the "
+        "TOML form --model reads, each with a comment saying where its number comes from (a "
+        "table of the paper, a published measure, or fapgen's decision where they are silent). "
+        "With --model, prints that file's settings merged over the defaults."};
     std::string model_path;
     cl.options.add_options()("model", po::value(&model_path),
                              "settings file to merge (TOML, as `fapgen model` prints it)");
