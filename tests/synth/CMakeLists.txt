@@ -2,6 +2,7 @@ add_executable(synth_tests
   annotation_test.cpp
   audacity_test.cpp
   blend_bias_test.cpp
+  face_test.cpp
   lip_analysis_test.cpp
   model_test.cpp
   pipeline_test.cpp

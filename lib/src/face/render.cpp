@@ -17,12 +17,15 @@ void check_channels(
             const ChannelSet& b = tracks[j].second->channels();
             auto clash = a.owned & (b.owned | b.shared);
             if (clash.none()) continue;
+            std::size_t fap = 0;
+            while (!clash.test(fap))
+                ++fap;
             Diagnostic d;
             d.code = "layer-conflict";
             d.message =
                 fmt::format("expected FAP {} to be written by the {} layer alone, found the "
                             "{} layer writing it too",
-                            clash._Find_first(), tracks[i].first->key, tracks[j].first->key);
+                            fap, tracks[i].first->key, tracks[j].first->key);
             throw Error(std::move(d));
         }
 }
