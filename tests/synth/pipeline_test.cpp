@@ -34,6 +34,23 @@ TEST(SyllableClock, PairsNonSilentSegmentsInOrder) {
     EXPECT_EQ(clock.end_of_speech(), 15'000'000);
 }
 
+TEST(SyllableClock, LabelsMayBeTheCharactersSpoken) {
+    // Azure and Polly word events carry the text: a PW of one character per syllable pairs
+    // them by character; a wrong character is still a mismatch.
+    auto clock = SyllableClock::from_timing(
+        timing_of("0\t0.3\tsil\n0.3\t0.5\t太\n0.5\t0.7\t平\n0.8\t1.0\tsi6\n"), "t.txt");
+    auto timed = place_all(clock, parse_pw("太平 0 0 taai3 ping4\n是 0 0 si6\n"));
+    EXPECT_EQ(timed[0].syllables[1], (Interval{5'000'000, 7'000'000}));
+    EXPECT_EQ(timed[1].syllables[0], (Interval{8'000'000, 10'000'000}));
+    auto wrong = SyllableClock::from_timing(timing_of("0\t0.2\t太\n0.2\t0.4\t山\n"), "t.txt");
+    try {
+        place_all(wrong, parse_pw("太平 0 0 taai3 ping4\n"));
+        FAIL() << "no error";
+    } catch (const Error& e) {
+        EXPECT_EQ(e.diagnostic().code, "label-mismatch");
+    }
+}
+
 TEST(SyllableClock, NominalTimingIsBackToBack) {
     auto clock = SyllableClock::nominal(ModelSettings{}.nominal_syllable);
     auto timed = place_all(clock, parse_pw("太平 0 0 taai3 ping4\n是 0 0 si6\n"));

@@ -1,5 +1,6 @@
 // Annotation syllables paired with times.
 #include "common/text.hpp"
+#include "fapgen/fap/utf8.hpp"
 #include "fapgen/synth/utterance.hpp"
 
 #include <algorithm>
@@ -13,8 +14,12 @@ namespace {
 using text::lower;
 using text::upper;
 
-// A timing label names a syllable when its letters match and its tone digit, if any, too.
-bool label_matches(std::string_view label, const Syllable& syllable) {
+// A timing label names a syllable when its letters match and its tone digit, if any, too, or
+// when it is the syllable's character (as Azure and Polly word events carry the text spoken):
+// `character` is the PW's character for this syllable, empty when the PW's text does not have
+// one character per syllable.
+bool label_matches(std::string_view label, const Syllable& syllable, std::string_view character) {
+    if (!character.empty() && label == character) return true;
     std::string l = lower(label);
     if (!l.empty() && l.back() == '*') l.pop_back();
     if (!l.empty() && l.back() >= '0' && l.back() <= '9') {
@@ -58,6 +63,8 @@ TimedWord SyllableClock::place(ProsodicWord word) {
         return timed;
     }
     const std::vector<TimedSegment>& segments = timing_->segments;
+    std::vector<std::string_view> characters = fap::utf8::split(word.text);
+    if (characters.size() != word.syllables.size()) characters.clear();
     for (std::size_t i = 0; i < word.syllables.size(); ++i) {
         const Syllable& syllable = word.syllables[i];
         while (next_segment_ < segments.size() && is_silence_label(segments[next_segment_].label))
@@ -77,7 +84,8 @@ TimedWord SyllableClock::place(ProsodicWord word) {
                                 : fmt::format(" (last at line {})", segments.back().where.line)));
         }
         const TimedSegment& segment = segments[next_segment_++];
-        if (!label_matches(segment.label, syllable))
+        if (!label_matches(segment.label, syllable,
+                           characters.empty() ? std::string_view() : characters[i]))
             throw timing_error(segment, "label-mismatch",
                                fmt::format("expected the syllable '{}' of the annotation ({}), "
                                            "found the label '{}'",
