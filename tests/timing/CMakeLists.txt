@@ -20,7 +20,7 @@ set(timing_cli_cases
     error-pho-unit error-pho-truncated error-festival-order error-festival-truncated
     error-marytts-unit error-flite-order error-polly-unit error-polly-truncated
     error-azure-viseme error-azure-order
-    error-list-unit error-list-truncated error-unknown-format)
+    error-list-unit error-list-truncated error-unknown-format error-visemes-only)
 foreach(case ${timing_cli_cases})
   add_test(NAME timing.cli.${case}
            COMMAND ${CMAKE_COMMAND} -DFAPGEN=$<TARGET_FILE:fapgen> -DCASE=${case}

@@ -72,6 +72,12 @@ elseif(CASE STREQUAL "detect-note")
   if(NOT rc EQUAL 0 OR at EQUAL -1)
     message(FATAL_ERROR "expected a note naming htk, got (${rc}): ${err}")
   endif()
+elseif(CASE STREQUAL "error-visemes-only")
+  # Viseme codes cannot be grouped into the annotation's syllables: say what is missing.
+  expect_error(bad.jsonl "{\"AudioOffset\": 0, \"VisemeId\": 0}\n{\"AudioOffset\": 3000000, \"VisemeId\": 19}\n{\"AudioOffset\": 5000000, \"VisemeId\": 0}\n"
+               "1:32" "expected WordBoundary events")
+  expect_error(bad.marks "{\"time\":0,\"type\":\"viseme\",\"value\":\"t\"}\n{\"time\":200,\"type\":\"viseme\",\"value\":\"sil\"}\n"
+               "1:36" "expected word marks")
 elseif(CASE STREQUAL "error-htk-unit")
   expect_error(bad.lab "0 300 sil\n300 510 taai3\n" "2:9" "as milliseconds it would last")
 elseif(CASE STREQUAL "error-htk-overlap")

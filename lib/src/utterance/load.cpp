@@ -43,6 +43,18 @@ Utterance load_utterance(const UtteranceInput& input, const ModelSettings& setti
     if (!timing) {
         clock = SyllableClock::nominal(settings.nominal_syllable);
     } else {
+        // Viseme codes alone cannot spell the annotation's syllables.
+        const bool visemes = timing->format == "polly" || timing->format == "azure";
+        if (visemes && timing->level == SegmentLevel::phone && input.annotation &&
+            !timing->segments.empty()) {
+            const TimedSegment& first = timing->segments.front();
+            throw error_at(first.where, first.source_line, 1, "visemes-only",
+                           fmt::format("expected {} to time the syllables, found viseme events "
+                                       "only (viseme codes cannot be grouped into syllables)",
+                                       timing->format == "polly"
+                                           ? "word marks (\"type\":\"word\")"
+                                           : "WordBoundary events (\"Text\", \"Duration\")"));
+        }
         u.phone_origin.format = timing->format;
         clock = SyllableClock::from_timing(
             syllable_timing(std::move(*timing), expected_syllables(words), input.language),
