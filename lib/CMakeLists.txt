@@ -1,4 +1,5 @@
-# The synthesis library: annotations, timing readers, the head model and its analysis.
+# The synthesis library, a folder per stage (src/utterance, src/layers/*, src/face, src/settings,
+# src/analysis): annotation and timing in, the face as layers, frames out.
 # Sources are globbed so that each timing format, stage or layer added beside the others is built.
 file(GLOB_RECURSE synth_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(synth ${synth_sources})
