@@ -2,15 +2,11 @@
 // function of each section of the model file.
 //
 // A section is one function that appends its rows; table-like sections take an index and are
-// called in a loop (the head's four measured points are). To add a layer's settings, write its
-// section functions beside head_settings.cpp and list them in build_setting_table()
-// (setting_table.cpp), e.g. for the lips:
-//
-//   void lips_settings(SettingRows& rows);                   // [lips]
-//   void lips_target_settings(SettingRows& rows, Viseme v);  // [lips.target.<viseme>]
-//
-//   lips_settings(rows);
-//   for (const lips::VisemeInfo& v : lips::viseme_table()) lips_target_settings(rows, v.viseme);
+// called in a loop (the head's four measured points are). A layer's sections live in its own
+// folder (lib/src/layers/head/settings.cpp, lib/src/layers/lips/settings.cpp) behind one
+// function that its LayerInfo names (`settings`); build_setting_table() (setting_table.cpp)
+// calls them in the layers' order after the shared sections. The layer's values live in a
+// member of ModelSettings (`lips`, `syllable_split`; the head's are its first members).
 //
 // Each row names its field with a generic lambda, so that one accessor serves get and set:
 //
@@ -65,6 +61,7 @@ void head_settings(SettingRows& rows);                          // [head]
 void head_point_settings(SettingRows& rows, std::size_t point); // [head.point1] ... [head.point4]
 void head_random_settings(SettingRows& rows);                   // [head.random]
 void head_blend_settings(SettingRows& rows);                    // [head.blend]
+void head_layer_settings(SettingRows& rows); // all of the head's, as LayerInfo::settings
 void lips_target_settings(SettingRows& rows, std::size_t viseme); // [lips.targets.<viseme>]
 void lips_dominance_settings(SettingRows& rows);                  // [lips.dominance]
 // [lips.dominance.<class>.<group>]
@@ -73,5 +70,6 @@ void lips_class_dominance_settings(SettingRows& rows, std::size_t phone_class, s
 // [lips.outer_lower_lip]
 void lips_rule_settings(SettingRows& rows);
 void lips_split_settings(SettingRows& rows); // [lips.split]
+void lips_layer_settings(SettingRows& rows); // all of the lips', as LayerInfo::settings
 
 } // namespace fapgen::synth::settings

@@ -1,5 +1,6 @@
 // The setting table, assembled from the sections, and the checks of values and of settings as a
 // whole.
+#include "fapgen/synth/layer.hpp"
 #include "setting_rows.hpp"
 
 #include <array>
@@ -17,27 +18,16 @@ constexpr std::array<SettingKindInfo, 4> kKinds{{
     {SettingKind::text_list, "list of strings", "a list of strings"},
 }};
 
-// Each section of the model file, in the order `fapgen model` prints them. A layer adds its
-// settings by adding its section functions here (see setting_rows.hpp).
+// Each section of the model file, in the order `fapgen model` prints them: the shared ones,
+// then each layer's, from its own folder (LayerInfo::settings), in the layers' order.
 std::vector<SettingInfo> build_setting_table() {
     using namespace settings;
     SettingRows rows;
     timing_settings(rows);
     annotation_settings(rows);
     rng_settings(rows);
-    head_settings(rows);
-    for (std::size_t point = 0; point < ModelSettings{}.points.size(); ++point)
-        head_point_settings(rows, point);
-    head_random_settings(rows);
-    head_blend_settings(rows);
-    for (std::size_t v = 0; v < lips::kVisemeCount; ++v)
-        lips_target_settings(rows, v);
-    lips_dominance_settings(rows);
-    for (std::size_t c = 0; c < lips::kPhoneClassCount; ++c)
-        for (std::size_t g = 0; g < lips::kLipGroupCount; ++g)
-            lips_class_dominance_settings(rows, c, g);
-    lips_rule_settings(rows);
-    lips_split_settings(rows);
+    for (const LayerInfo* layer : layer_table())
+        if (layer->settings) layer->settings(rows);
     return rows;
 }
 

@@ -19,6 +19,8 @@
 
 namespace fapgen::synth {
 
+struct SettingInfo; // fapgen/synth/settings.hpp
+
 // What a layer is built from.
 struct LayerContext {
     const Utterance& utterance;
@@ -44,6 +46,9 @@ struct LayerInfo {
     // Builds the layer's track for a mode other than "none"; throws fapgen::Error on input
     // the layer cannot use.
     std::unique_ptr<LayerTrack> (*build)(const LayerContext& context, std::string_view mode);
+    // Appends the rows of the layer's settings section ([KEY] and its tables) to the model
+    // file's table (fapgen/synth/settings.hpp); null for a layer without settings.
+    void (*settings)(std::vector<SettingInfo>& rows) = nullptr;
 };
 
 // Every registered layer, in order.

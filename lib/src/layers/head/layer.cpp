@@ -1,5 +1,6 @@
 // The head layer: nods planned and blended over the whole utterance, on head_pitch (FAP 48).
 #include "fapgen/synth/head/head.hpp"
+#include "settings/setting_rows.hpp"
 
 #include <vector>
 
@@ -50,9 +51,13 @@ void HeadTrack::contribute(std::int64_t frame, FaceFrame& face) {
 }
 
 extern const LayerInfo head_layer{
-    "head",       "head nods by the sine model of Zhang, Wu, Meng and Cai (docs/model.md)",
-    head_modes(), "prosodic",
-    10,           build_head,
+    "head",
+    "head nods by the sine model of Zhang, Wu, Meng and Cai (docs/model.md)",
+    head_modes(),
+    "prosodic",
+    10,
+    build_head,
+    settings::head_layer_settings,
 };
 
 } // namespace fapgen::synth

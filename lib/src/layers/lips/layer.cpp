@@ -4,6 +4,7 @@
 
 #include "fapgen/synth/lips/coarticulation.hpp"
 #include "fapgen/synth/lips/phone_sets.hpp"
+#include "settings/setting_rows.hpp"
 
 #include <array>
 
@@ -68,8 +69,13 @@ void LipsTrack::contribute(std::int64_t frame, FaceFrame& face) {
 } // namespace lips
 
 extern const LayerInfo lips_layer{
-    "lips",           "lip movement from the phones (docs/lips.md)", lips::kModes, "fap", 20,
+    "lips",
+    "lip movement from the phones (docs/lips.md)",
+    lips::kModes,
+    "fap",
+    20,
     lips::build_lips,
+    settings::lips_layer_settings,
 };
 
 } // namespace fapgen::synth

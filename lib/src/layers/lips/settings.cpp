@@ -2,7 +2,7 @@
 // <group>], [lips.closure], [lips.labiodental], [lips.pause], [lips.lead], [lips.outer_lower_lip]
 // and [lips.split]. The keys follow the names check_lip_settings gives them.
 #include "fapgen/synth/lips/visemes.hpp"
-#include "setting_rows.hpp"
+#include "settings/setting_rows.hpp"
 
 #include <fmt/format.h>
 
@@ -252,6 +252,17 @@ void lips_split_settings(SettingRows& rows) {
             "fapgen decision: triphthongs 25/45/30", [i](auto& s) -> auto& {
                 return s.syllable_split.triphthong_shares[i];
             });
+}
+
+void lips_layer_settings(SettingRows& rows) {
+    for (std::size_t v = 0; v < lips::kVisemeCount; ++v)
+        lips_target_settings(rows, v);
+    lips_dominance_settings(rows);
+    for (std::size_t c = 0; c < lips::kPhoneClassCount; ++c)
+        for (std::size_t g = 0; g < lips::kLipGroupCount; ++g)
+            lips_class_dominance_settings(rows, c, g);
+    lips_rule_settings(rows);
+    lips_split_settings(rows);
 }
 
 } // namespace fapgen::synth::settings

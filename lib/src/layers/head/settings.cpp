@@ -1,6 +1,6 @@
 // The head layer's sections: [head], [head.point1] ... [head.point4], [head.random],
 // [head.blend].
-#include "setting_rows.hpp"
+#include "settings/setting_rows.hpp"
 
 #include <array>
 #include <fmt/format.h>
@@ -126,6 +126,14 @@ void head_blend_settings(SettingRows& rows) {
                "twice the smallest Table 5 Amp (0.025): a larger margin would pull junctions "
                "far below the nods"),
         [](auto& s) -> auto& { return s.blend_peak_margin; }));
+}
+
+void head_layer_settings(SettingRows& rows) {
+    head_settings(rows);
+    for (std::size_t point = 0; point < ModelSettings{}.points.size(); ++point)
+        head_point_settings(rows, point);
+    head_random_settings(rows);
+    head_blend_settings(rows);
 }
 
 } // namespace fapgen::synth::settings
