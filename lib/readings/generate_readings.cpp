@@ -1,5 +1,6 @@
 // Build-time generator: turns Unihan_Readings.txt (kCantonese, kMandarin) into a compact C++
-// table for lib/src/utterance/readings/. Host program, run once per build; never linked into fapgen.
+// table for lib/src/utterance/readings/. Host program, run once per build; never linked into
+// fapgen.
 //
 //   generate_readings UNIHAN_READINGS_TXT OUTPUT_CPP
 //

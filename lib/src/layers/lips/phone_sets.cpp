@@ -719,8 +719,13 @@ std::vector<std::string> phone_inventory(PhoneSet set) {
     return out;
 }
 
-PhoneSet choose_phone_set(const PhoneOrigin& origin, Language language,
-                          std::span<const Phone> phones) {
+namespace {
+
+// choose_phone_set over any range of phones, `label_of` giving each one's label: the origin
+// decides first, the labels only where it does not.
+template <class Phones, class LabelOf>
+PhoneSet choose_for(const PhoneOrigin& origin, Language language, const Phones& phones,
+                    LabelOf label_of) {
     const bool yue = language == Language::yue;
     const PhoneSet romanisation = yue ? PhoneSet::jyutping : PhoneSet::pinyin;
     if (origin.format == "polly") return PhoneSet::polly;
@@ -738,8 +743,10 @@ PhoneSet choose_phone_set(const PhoneOrigin& origin, Language language,
     std::size_t best_count = 0;
     for (PhoneSet set : order) {
         std::size_t count = 0;
-        for (const Phone& p : phones)
-            if (!is_silence(set, p.label) && phone_mouth(set, p.label)) ++count;
+        for (const auto& p : phones) {
+            const std::string& label = label_of(p);
+            if (!is_silence(set, label) && phone_mouth(set, label)) ++count;
+        }
         if (count > best_count) {
             best = set;
             best_count = count;
@@ -748,16 +755,17 @@ PhoneSet choose_phone_set(const PhoneOrigin& origin, Language language,
     return best;
 }
 
+} // namespace
+
+PhoneSet choose_phone_set(const PhoneOrigin& origin, Language language,
+                          std::span<const Phone> phones) {
+    return choose_for(origin, language, phones,
+                      [](const Phone& p) -> const std::string& { return p.label; });
+}
+
 PhoneSet choose_phone_set(const Utterance& u) {
-    // The origin alone decides for Polly, Azure and split syllables: no labels to look at.
-    if (u.phone_origin.format == "polly" || u.phone_origin.format == "azure" ||
-        !u.phone_origin.from_timing())
-        return choose_phone_set(u.phone_origin, u.language, {});
-    std::vector<Phone> phones;
-    phones.reserve(u.phones.size());
-    for (const Timed<Phone>& p : u.phones)
-        phones.push_back(p.value);
-    return choose_phone_set(u.phone_origin, u.language, phones);
+    return choose_for(u.phone_origin, u.language, u.phones,
+                      [](const Timed<Phone>& p) -> const std::string& { return p.value.label; });
 }
 
 Timeline<MouthShape> mouth_shapes(const Utterance& u, PhoneSet set, const DiagnosticSink& warnings,
