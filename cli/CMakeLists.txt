@@ -1,6 +1,5 @@
 add_executable(fapgen
   main.cpp
-  json.cpp
   input.cpp
   options.cpp
   fap_commands.cpp

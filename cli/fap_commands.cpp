@@ -6,7 +6,7 @@
 #include "fapgen/fap/statistics.hpp"
 #include "fapgen/fap/writer.hpp"
 #include "input.hpp"
-#include "json.hpp"
+#include "fapgen/fap/json.hpp"
 #include "options.hpp"
 
 #include <algorithm>
@@ -23,6 +23,7 @@ namespace {
 
 using fap::Deviation;
 using fap::Player;
+using fap::JsonWriter;
 
 // --target: one player, every player, or none given.
 struct Target {

@@ -12,7 +12,7 @@
 #include "fapgen/synth/timing.hpp"
 #include "fapgen/synth/timing_input.hpp"
 #include "input.hpp"
-#include "json.hpp"
+#include "fapgen/fap/json.hpp"
 #include "options.hpp"
 
 #include <charconv>
@@ -25,6 +25,7 @@ namespace fapgen::cli {
 namespace {
 
 using namespace fapgen::synth;
+using fap::JsonWriter;
 
 // -------------------------------------------------------------------------- shared options
 

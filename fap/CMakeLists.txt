@@ -1,6 +1,7 @@
 add_library(fap
   src/compare.cpp
   src/diagnostic.cpp
+  src/json.cpp
   src/output.cpp
   src/players.cpp
   src/reader.cpp

@@ -1,5 +1,4 @@
-# Unit, corpus and property tests of the FAP format layer (fapgen::fap), plus the CLI's
-# JsonWriter, which has no library target of its own.
+# Unit, corpus and property tests of the FAP format layer (fapgen::fap) and its JSON writer.
 add_executable(fap_tests
   compare_test.cpp
   corpus_test.cpp
@@ -12,9 +11,7 @@ add_executable(fap_tests
   support.cpp
   table_test.cpp
   utf8_test.cpp
-  writer_test.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/../../cli/json.cpp)
-target_include_directories(fap_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../../cli)
+  writer_test.cpp)
 target_link_libraries(fap_tests PRIVATE fapgen::fap fapgen_test_support GTest::gtest_main)
 target_compile_definitions(fap_tests PRIVATE FAPGEN_CORPUS_DIR="${FAPGEN_CORPUS_DIR}")
 fapgen_target_defaults(fap_tests)

@@ -1,11 +1,11 @@
-// The CLI's JsonWriter, compiled into this test from cli/json.cpp.
-#include "json.hpp"
+// The JSON writer of the reports and the preview.
+#include "fapgen/fap/json.hpp"
 
 #include <cmath>
 #include <gtest/gtest.h>
 #include <limits>
 
-namespace fapgen::cli {
+namespace fapgen::fap {
 namespace {
 
 TEST(JsonWriter, NestedContainersAndSeparators) {
@@ -48,4 +48,4 @@ TEST(JsonWriter, InvalidUtf8IsReplaced) {
 }
 
 } // namespace
-} // namespace fapgen::cli
+} // namespace fapgen::fap

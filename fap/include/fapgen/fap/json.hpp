@@ -1,4 +1,5 @@
-// A small streaming JSON writer for the machine-readable reports (`--format json`).
+// A small streaming JSON writer: the machine-readable reports (`--format json`) and the data
+// the browser preview embeds.
 #pragma once
 
 #include <cstdint>
@@ -6,7 +7,7 @@
 #include <string_view>
 #include <vector>
 
-namespace fapgen::cli {
+namespace fapgen::fap {
 
 class JsonWriter {
 public:
@@ -37,4 +38,4 @@ private:
 
 std::string json_quote(std::string_view text);
 
-} // namespace fapgen::cli
+} // namespace fapgen::fap

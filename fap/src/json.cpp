@@ -1,11 +1,11 @@
-#include "json.hpp"
+#include "fapgen/fap/json.hpp"
 
 #include "fapgen/fap/utf8.hpp"
 
 #include <cmath>
 #include <fmt/format.h>
 
-namespace fapgen::cli {
+namespace fapgen::fap {
 
 std::string json_quote(std::string_view text) {
     std::string out = "\"";
@@ -113,4 +113,4 @@ JsonWriter& JsonWriter::null() {
     return *this;
 }
 
-} // namespace fapgen::cli
+} // namespace fapgen::fap
