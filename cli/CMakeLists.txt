@@ -1,6 +1,7 @@
 add_executable(fapgen
   main.cpp
   input.cpp
+  utterance_options.cpp
   options.cpp
   fap_commands.cpp
   synth_commands.cpp)

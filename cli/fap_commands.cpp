@@ -1,12 +1,12 @@
 // fapgen validate | info | convert | diff: the commands that rest on the format layer alone.
 #include "command.hpp"
 #include "fapgen/fap/compare.hpp"
+#include "fapgen/fap/json.hpp"
 #include "fapgen/fap/output.hpp"
 #include "fapgen/fap/reader.hpp"
 #include "fapgen/fap/statistics.hpp"
 #include "fapgen/fap/writer.hpp"
 #include "input.hpp"
-#include "fapgen/fap/json.hpp"
 #include "options.hpp"
 
 #include <algorithm>
@@ -22,8 +22,8 @@ namespace fapgen::cli {
 namespace {
 
 using fap::Deviation;
-using fap::Player;
 using fap::JsonWriter;
+using fap::Player;
 
 // --target: one player, every player, or none given.
 struct Target {

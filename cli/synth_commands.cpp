@@ -1,5 +1,6 @@
 // fapgen synth | analyze | model: the head-movement model of Zhang, Wu, Meng and Cai.
 #include "command.hpp"
+#include "fapgen/fap/json.hpp"
 #include "fapgen/fap/output.hpp"
 #include "fapgen/fap/reader.hpp"
 #include "fapgen/fap/writer.hpp"
@@ -12,8 +13,8 @@
 #include "fapgen/synth/timing.hpp"
 #include "fapgen/synth/timing_input.hpp"
 #include "input.hpp"
-#include "fapgen/fap/json.hpp"
 #include "options.hpp"
+#include "utterance_options.hpp"
 
 #include <charconv>
 #include <cmath>
@@ -29,105 +30,12 @@ using fap::JsonWriter;
 
 // -------------------------------------------------------------------------- shared options
 
-template <class Table>
-std::string choices(const Table& table) {
-    std::string out;
-    for (const auto& row : table)
-        out += (out.empty() ? "" : "|") + std::string(row.key);
-    return out;
-}
-
 // `--KEY MODE` of a layer: its modes, each with its description.
 std::string layer_help(const LayerInfo& layer) {
     std::string out = fmt::format("{}: {}", layer.description, choices(layer.modes));
     for (const LayerMode& m : layer.modes)
         out += fmt::format("\n  {:<9} {}", m.key, m.description);
     return out;
-}
-
-std::string language_help() {
-    std::string out = "language of the syllables: " + choices(language_table());
-    for (const LanguageInfo& l : language_table())
-        out += fmt::format("\n  {}  {}, {} tones {}", l.key, l.name, l.romanisation, l.tones);
-    return out;
-}
-
-// The options synth and analyze share: where the PWs and their times come from.
-struct UtteranceOptions {
-    std::string pw_path, timing_path, timing_format = "auto", lang = "yue", model_path;
-    std::string tier; // TextGrid tier
-    bool verbose = false;
-    void add(CommandLine& cl) {
-        cl.options.add_options()("pw", po::value(&pw_path),
-                                 "prosodic-word annotation (.pw, see docs/pw-format.md)")(
-            "timing", po::value(&timing_path),
-            "syllable or phone timing ('-' is standard input); without it every syllable lasts "
-            "timing.nominal_syllable (0.2 s)")(
-            "timing-format", po::value(&timing_format)->default_value("auto"),
-            ("timing format: auto (detected) or one of " + timing_format_keys()).c_str())(
-            "tier", po::value(&tier),
-            "TextGrid tier to read (default: a syllable-like tier, else a phone-like one, else "
-            "the first interval tier)")("lang", po::value(&lang)->default_value("yue"),
-                                        language_help().c_str())(
-            "model", po::value(&model_path),
-            "model settings file (TOML, as `fapgen model` prints it)")(
-            "verbose,v", po::bool_switch(&verbose),
-            "also say which reading was used for characters that have several");
-    }
-};
-
-// Reads --model FILE over the defaults; throws fapgen::Error with the file, line and column.
-ModelSettings load_settings(const std::string& path) {
-    if (path.empty()) return ModelSettings{};
-    InputFile input(path);
-    return read_model_file(input.stream(), input.display_name());
-}
-
-std::optional<Language> parse_language(std::string_view command, const std::string& text) {
-    if (auto l = find_language(text)) return l;
-    print_usage_error(
-        command, fmt::format("--lang: expected {}, found '{}'", choices(language_table()), text));
-    return std::nullopt;
-}
-
-// Reads and times the whole utterance: every input error is raised here, before any output.
-Utterance read_utterance(const UtteranceOptions& o, Language language,
-                         const ModelSettings& settings, int fps) {
-    std::optional<InputFile> timing_input, pw_input;
-    UtteranceInput input;
-    input.fps = fps;
-    input.language = language;
-    input.reading_notes = o.verbose;
-    input.timing_options.tier = o.tier;
-    if (o.timing_format != "auto") input.timing_format = o.timing_format;
-    if (!o.timing_path.empty()) {
-        timing_input.emplace(o.timing_path);
-        input.timing = &timing_input->stream();
-        input.timing_name = timing_input->display_name();
-    }
-    if (!o.pw_path.empty()) {
-        pw_input.emplace(o.pw_path);
-        input.annotation = &pw_input->stream();
-        input.annotation_name = pw_input->display_name();
-    }
-    return load_utterance(input, settings,
-                          [](const Diagnostic& d) { fmt::print(stderr, "{}\n", d); });
-}
-
-// Usage checks shared by synth and analyze; returns an exit status on trouble.
-std::optional<int> check_utterance_options(std::string_view command, const UtteranceOptions& o) {
-    if (o.pw_path.empty() && o.timing_path.empty()) { // a syllable list needs no --pw
-        print_usage_error(command, "expected --pw ANNOTATION, or a --timing that carries its "
-                                   "own (the syllable-list format)");
-        return kExitTrouble;
-    }
-    if (o.timing_format != "auto" && !find_timing_format(o.timing_format)) {
-        print_usage_error(command, fmt::format("--timing-format: expected auto or one of {}, "
-                                               "found '{}'",
-                                               timing_format_keys(), o.timing_format));
-        return kExitTrouble;
-    }
-    return std::nullopt;
 }
 
 // ------------------------------------------------------------------------------------ synth

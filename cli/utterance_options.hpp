@@ -1,0 +1,48 @@
+// The options of the commands that read an utterance (synth, analyze, plot, preview): where
+// the PWs and their times come from, the language and the model file.
+#pragma once
+
+#include "fapgen/synth/model.hpp"
+#include "fapgen/synth/utterance.hpp"
+#include "options.hpp"
+
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace fapgen::cli {
+
+// "a|b|c": the keys of a table's rows, for help and messages.
+template <class Table>
+std::string choices(const Table& table) {
+    std::string out;
+    for (const auto& row : table)
+        out += (out.empty() ? "" : "|") + std::string(row.key);
+    return out;
+}
+
+// The options synth, analyze, plot and preview share: where the PWs and their times come from.
+struct UtteranceOptions {
+    std::string pw_path, timing_path, timing_format = "auto", lang = "yue", model_path;
+    std::string tier; // TextGrid tier
+    bool verbose = false;
+    // Adds --pw, --timing, --timing-format, --tier, --lang, --model and --verbose.
+    void add(CommandLine& cl);
+};
+
+// Reads --model FILE over the defaults (the defaults for ""); throws fapgen::Error with the
+// file, line and column.
+synth::ModelSettings load_settings(const std::string& path);
+
+// --lang's language, or nullopt after a usage error.
+std::optional<synth::Language> parse_language(std::string_view command, const std::string& text);
+
+// Reads and times the whole utterance: every input error is raised here, before any output.
+synth::Utterance read_utterance(const UtteranceOptions& o, synth::Language language,
+                                const synth::ModelSettings& settings, int fps);
+
+// Usage checks shared by the commands that read an utterance; returns an exit status on
+// trouble.
+std::optional<int> check_utterance_options(std::string_view command, const UtteranceOptions& o);
+
+} // namespace fapgen::cli
