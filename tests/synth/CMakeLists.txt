@@ -7,7 +7,8 @@ add_executable(synth_tests
   model_test.cpp
   pipeline_test.cpp
   settings_test.cpp
-  statistics_test.cpp)
+  statistics_test.cpp
+  view_test.cpp)
 target_link_libraries(synth_tests PRIVATE fapgen::synth fapgen_test_support GTest::gtest_main)
 fapgen_target_defaults(synth_tests)
 gtest_discover_tests(synth_tests TEST_PREFIX synth. DISCOVERY_TIMEOUT 60)

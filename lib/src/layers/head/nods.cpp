@@ -10,15 +10,15 @@
 namespace fapgen::synth {
 namespace {
 
-bool is_falling(const Syllable& s, std::string_view falling_tones) {
-    return falling_tones.find(static_cast<char>('0' + s.tone)) != std::string_view::npos;
-}
-
 std::pair<std::int64_t, std::int64_t> frames_within(const FrameClock& clock, Interval interval) {
     return clock.frames_within(interval);
 }
 
 } // namespace
+
+bool is_falling(const Syllable& s, std::string_view falling_tones) {
+    return falling_tones.find(static_cast<char>('0' + s.tone)) != std::string_view::npos;
+}
 
 PeakChoice choose_peak_syllable(const ProsodicWord& word, std::string_view falling_tones) {
     for (std::size_t i = 0; i < word.syllables.size(); ++i)

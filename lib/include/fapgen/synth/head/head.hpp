@@ -24,6 +24,8 @@
 
 namespace fapgen::synth {
 
+// Whether the syllable's tone is one of `falling_tones` (digits, ModelSettings::falling_tones).
+bool is_falling(const Syllable& s, std::string_view falling_tones);
 // Chooses the peak syllable by the paper's rules: stressed, else falling tone, else first.
 struct PeakChoice {
     std::size_t syllable = 0;
