@@ -11,11 +11,13 @@ foreach(case ${fap_cases})
   get_filename_component(kind ${dir} NAME)
   add_test(NAME conformance.fap.${kind}.${name}
            COMMAND ${CMAKE_COMMAND} -DFAPGEN=$<TARGET_FILE:fapgen> -DCASE=${case}
-                   -DEXPECT=${dir}/${name}.expect -DWORK=${CMAKE_CURRENT_BINARY_DIR}/work
+                   -DEXPECT=${dir}/${name}.expect -DWORK=${CMAKE_CURRENT_BINARY_DIR}/work/${kind}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/run_fap_case.cmake)
 endforeach()
 
-# The same checks over the third-party corpus, when it is beside the repository.
+# The same checks over the third-party corpus, when it is beside the repository. Each player
+# has its own work folder: two players' corpora both hold a joy.fap, and the tests run in
+# parallel.
 if(EXISTS ${FAPGEN_CORPUS_DIR})
   file(GLOB corpus_files ${FAPGEN_CORPUS_DIR}/*/*.fap)
   foreach(file ${corpus_files})
@@ -24,7 +26,7 @@ if(EXISTS ${FAPGEN_CORPUS_DIR})
     get_filename_component(player ${dir} NAME)
     add_test(NAME conformance.corpus.${player}.${name}
              COMMAND ${CMAKE_COMMAND} -DFAPGEN=$<TARGET_FILE:fapgen> -DCASE=${file}
-                     -DWORK=${CMAKE_CURRENT_BINARY_DIR}/work -P
+                     -DWORK=${CMAKE_CURRENT_BINARY_DIR}/work/${player} -P
                      ${CMAKE_CURRENT_SOURCE_DIR}/run_fap_case.cmake)
   endforeach()
 endif()
