@@ -6,13 +6,24 @@
 #include <fmt/format.h>
 #include <iostream>
 #include <stdexcept>
+#include <unistd.h>
 
 namespace fapgen::cli {
 
 InputFile::InputFile(const std::string& path) {
     if (path == "-") {
-        stream_ = &std::cin;
         name_ = "<stdin>";
+        // Standard input through a buffer of its own (on a duplicate of descriptor 0, which it
+        // closes): std::cin, kept in step with C's stdio, hands over one character at a time.
+        const int fd = ::dup(STDIN_FILENO);
+        if (fd < 0) {
+            stream_ = &std::cin;
+            return;
+        }
+        stdin_buffer_ =
+            std::make_unique<__gnu_cxx::stdio_filebuf<char>>(fd, std::ios::in, kStdinBufferSize);
+        stdin_stream_ = std::make_unique<std::istream>(stdin_buffer_.get());
+        stream_ = stdin_stream_.get();
         return;
     }
     name_ = path;

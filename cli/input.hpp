@@ -1,6 +1,7 @@
 // Opening the files named on the command line ("-" is standard input).
 #pragma once
 
+#include <ext/stdio_filebuf.h>
 #include <fstream>
 #include <istream>
 #include <memory>
@@ -17,7 +18,10 @@ public:
     const std::string& display_name() const { return name_; }
 
 private:
+    static constexpr std::size_t kStdinBufferSize = 1 << 16;
     std::unique_ptr<std::ifstream> file_;
+    std::unique_ptr<__gnu_cxx::stdio_filebuf<char>> stdin_buffer_;
+    std::unique_ptr<std::istream> stdin_stream_;
     std::istream* stream_ = nullptr;
     std::string name_;
 };

@@ -4,6 +4,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstring>
 #include <fmt/format.h>
 #include <limits>
 #include <string_view>
@@ -131,9 +132,25 @@ std::string_view without_plus(std::string_view s) {
     return s;
 }
 
+// A whole number of at most 15 digits, optionally after '-', read exactly as from_chars reads
+// it ("-0" is -0.0); nullopt for anything else. Most values of a stream are such numbers.
+std::optional<double> parse_small_integer(std::string_view s) {
+    const bool negative = !s.empty() && s.front() == '-';
+    if (negative) s.remove_prefix(1);
+    if (s.empty() || s.size() > 15) return std::nullopt;
+    std::int64_t v = 0;
+    for (char c : s) {
+        if (c < '0' || c > '9') return std::nullopt;
+        v = v * 10 + (c - '0');
+    }
+    const auto d = static_cast<double>(v); // exact below 2^53
+    return negative ? -d : d;
+}
+
 std::optional<double> parse_number(std::string_view s) {
     s = without_plus(s);
     if (s.empty()) return std::nullopt;
+    if (auto whole = parse_small_integer(s)) return whole;
     double value = 0;
     auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), value);
     if (ec != std::errc{} || end != s.data() + s.size() || !std::isfinite(value))
@@ -180,6 +197,11 @@ struct Reader::Impl {
     Header header;
     std::array<DeviationSeen, kDeviationCount> seen{};
 
+    static constexpr std::size_t kChunkSize = 1 << 16;
+    std::vector<char> chunk = std::vector<char>(kChunkSize); // read ahead of `line`
+    std::size_t chunk_pos = 0, chunk_len = 0;
+    std::vector<Token> tokens; // of the current line (tokenize)
+
     std::string line;            // current line, without its line ending
     std::size_t line_number = 0; // of `line`
     bool at_eof = false;
@@ -220,29 +242,40 @@ struct Reader::Impl {
         sink(diag);
     }
 
-    // Reads the next physical line; false at the end of the input.
+    // Reads the next physical line; false at the end of the input. Copies what the stream
+    // has buffered in one go and looks for the line end with memchr; asks the stream for
+    // more (one read, which on a pipe returns what has arrived) only when that is used up.
     bool read_line() {
         if (at_eof) return false;
         line.clear();
-        std::streambuf* buf = in.rdbuf();
         bool any = false;
         for (;;) {
-            int c = buf ? buf->sbumpc() : std::char_traits<char>::eof();
-            if (c == std::char_traits<char>::eof()) {
+            if (chunk_pos == chunk_len && !refill()) {
                 at_eof = true;
                 if (!any) return false;
                 ended_without_newline = true;
                 break;
             }
             any = true;
-            if (c == '\n') break;
-            if (line.size() >= kMaxLineLength) {
+            const char* begin = chunk.data() + chunk_pos;
+            const std::size_t available = chunk_len - chunk_pos;
+            const void* newline = std::memchr(begin, '\n', available);
+            const std::size_t take =
+                newline ? static_cast<std::size_t>(static_cast<const char*>(newline) - begin)
+                        : available;
+            if (line.size() + take > kMaxLineLength) {
                 ++line_number;
+                line.append(begin, kMaxLineLength - line.size());
                 fail(line.size() + 1, 1, "line-too-long",
                      fmt::format("expected a line of at most {} bytes, found a longer one",
                                  kMaxLineLength));
             }
-            line.push_back(static_cast<char>(c));
+            line.append(begin, take);
+            chunk_pos += take;
+            if (newline) {
+                ++chunk_pos; // the '\n'
+                break;
+            }
         }
         ++line_number;
         if (!line.empty() && line.back() == '\r') {
@@ -256,6 +289,23 @@ struct Reader::Impl {
         return true;
     }
 
+    // Moves what the stream holds into `chunk`; false at the end of the input.
+    bool refill() {
+        std::streambuf* buf = in.rdbuf();
+        if (!buf) return false;
+        chunk_pos = chunk_len = 0;
+        std::streamsize ready = buf->in_avail();
+        if (ready <= 0) {
+            // Nothing buffered: one character makes the stream read (or say it has ended).
+            if (buf->sgetc() == std::char_traits<char>::eof()) return false;
+            ready = std::max<std::streamsize>(buf->in_avail(), 1);
+        }
+        const auto want = std::min<std::size_t>(static_cast<std::size_t>(ready), kChunkSize);
+        chunk_len =
+            static_cast<std::size_t>(buf->sgetn(chunk.data(), static_cast<std::streamsize>(want)));
+        return chunk_len > 0;
+    }
+
     // The current line without the byte-order mark that may open the file.
     std::string_view content() const {
         std::string_view view(line);
@@ -263,31 +313,33 @@ struct Reader::Impl {
         return view;
     }
 
-    std::vector<Token> tokenize() {
-        std::vector<Token> tokens;
-        std::size_t i = skip;
-        bool irregular = false;
-        std::size_t irregular_column = 0;
-        while (i < line.size()) {
-            std::size_t start = i;
-            while (i < line.size() && is_space(line[i])) {
-                if (line[i] == '\t') deviate(Deviation::tab_separator, i + 1);
-                ++i;
+    // The tokens of the current line; valid until the next call.
+    const std::vector<Token>& tokenize() {
+        tokens.clear();
+        const char* const base = line.data();
+        const char* const end = base + line.size();
+        const char* p = base + skip;
+        std::size_t irregular_column = 0; // of the first gap that is not one space; 0: none
+        const auto column = [base](const char* at) {
+            return static_cast<std::size_t>(at - base) + 1;
+        };
+        while (p < end) {
+            const char* const gap = p;
+            while (p < end && is_space(*p)) {
+                if (*p == '\t') deviate(Deviation::tab_separator, column(p));
+                ++p;
             }
-            std::size_t gap = i - start;
-            bool leading = start == skip && gap > 0;
-            bool trailing = i == line.size() && gap > 0;
-            if (!irregular && (leading || trailing || gap > 1)) {
-                irregular = true;
-                irregular_column = start + 1;
-            }
-            if (i == line.size()) break;
-            std::size_t begin = i;
-            while (i < line.size() && !is_space(line[i]))
-                ++i;
-            tokens.push_back({std::string_view(line).substr(begin, i - begin), begin + 1});
+            // Tokens are separated by one space: a gap at either end or a wider one deviates.
+            const bool irregular = p - gap > 1 || (p > gap && (gap == base + skip || p == end));
+            if (irregular && irregular_column == 0) irregular_column = column(gap);
+            if (p == end) break;
+            const char* const begin = p;
+            while (p < end && !is_space(*p))
+                ++p;
+            tokens.push_back(
+                {std::string_view(begin, static_cast<std::size_t>(p - begin)), column(begin)});
         }
-        if (irregular) deviate(Deviation::irregular_spacing, irregular_column);
+        if (irregular_column != 0) deviate(Deviation::irregular_spacing, irregular_column);
         return tokens;
     }
 
@@ -342,7 +394,7 @@ struct Reader::Impl {
         }
         header_line = line_number;
         skip = line.size() - content().size(); // past a byte-order mark
-        std::vector<Token> t = tokenize();
+        const std::vector<Token>& t = tokenize();
         skip = 0;
         if (t.size() < 4)
             fail(line.size() + 1, 1, "header-fields",
@@ -394,9 +446,24 @@ struct Reader::Impl {
                     name_end - (first_name.column - 1));
     }
 
+    // The usual mask line, 68 tokens of 0 or 1 each followed by one space but the last, read
+    // without tokenizing; false for any other line.
+    bool read_plain_mask(Mask& mask) const {
+        constexpr std::size_t kPlainLength = 2 * kFapCount - 1;
+        if (skip != 0 || line.size() != kPlainLength) return false;
+        for (std::size_t i = 0; i < kPlainLength; i += 2) {
+            const char c = line[i];
+            if ((c != '0' && c != '1') || (i + 1 < kPlainLength && line[i + 1] != ' '))
+                return false;
+            if (c == '1') mask.set(static_cast<int>(i / 2) + 1);
+        }
+        return true;
+    }
+
     Mask read_mask(std::size_t& mask_line) {
         mask_line = line_number;
-        std::vector<Token> t = tokenize();
+        if (Mask plain; read_plain_mask(plain)) return plain;
+        const std::vector<Token>& t = tokenize();
         Mask mask;
         for (std::size_t i = 0; i < t.size() && i < kFapCount + 1; ++i) {
             if (t[i].text != "0" && t[i].text != "1")
@@ -440,7 +507,7 @@ struct Reader::Impl {
     }
 
     void read_data(Frame& frame, std::size_t mask_line) {
-        std::vector<Token> t = tokenize();
+        const std::vector<Token>& t = tokenize();
         const Token& number = t.front(); // a content line has at least one token
         auto n = parse_integer(number.text);
         if (!n || *n < 0)

@@ -106,5 +106,54 @@ TEST(Streaming, ReaderToWriterPipelineKeepsValues) {
                       FrameGenerator::value(i, fap));
 }
 
+// Hands out a text a few bytes per read, as a slow pipe does.
+class Trickle : public std::streambuf {
+public:
+    Trickle(std::string text, std::size_t step) : text_(std::move(text)), step_(step) {}
+
+protected:
+    int_type underflow() override {
+        if (pos_ >= text_.size()) return traits_type::eof();
+        const std::size_t n = std::min(step_, text_.size() - pos_);
+        setg(text_.data() + pos_, text_.data() + pos_, text_.data() + pos_ + n);
+        pos_ += n;
+        return traits_type::to_int_type(*gptr());
+    }
+
+private:
+    std::string text_;
+    std::size_t step_;
+    std::size_t pos_ = 0;
+};
+
+TEST(Streaming, LinesSplitAcrossReadsReadAsInOnePiece) {
+    // CRLF endings, a comment, a decimal value and a last line without its newline, cut
+    // into reads of every size from 1 to 9 bytes, so that line ends and tokens straddle them.
+    Mask m;
+    m.set(3);
+    m.set(48);
+    const std::string text = "2.1 trickle 25 3\r\n# note\r\n" + test::mask_line(m) +
+                             "\r\n0 12 -340\r\n" + test::mask_line(m) + "\r\n1 -7 2.5\r\n" +
+                             test::mask_line(m) + "\r\n2 0 99";
+    const auto whole = test::read_text(text, "trickle.fap");
+    ASSERT_EQ(whole.frames.size(), 3u);
+    for (std::size_t step = 1; step <= 9; ++step) {
+        Trickle trickle(text, step);
+        std::istream in(&trickle);
+        std::vector<Diagnostic> seen;
+        Reader reader(in, "trickle.fap", [&](const Diagnostic& d) { seen.push_back(d); });
+        std::vector<Frame> frames;
+        while (auto f = reader.next())
+            frames.push_back(*f);
+        EXPECT_EQ(frames, whole.frames) << "reads of " << step << " bytes";
+        ASSERT_EQ(seen.size(), whole.diagnostics.size()) << "reads of " << step << " bytes";
+        for (std::size_t i = 0; i < seen.size(); ++i) {
+            EXPECT_EQ(seen[i].code, whole.diagnostics[i].code);
+            EXPECT_EQ(seen[i].where.line, whole.diagnostics[i].where.line);
+            EXPECT_EQ(seen[i].where.column, whole.diagnostics[i].where.column);
+        }
+    }
+}
+
 } // namespace
 } // namespace fapgen::fap
