@@ -82,8 +82,9 @@ def read_fap(path):
         fps = float(fps_text)
     except ValueError:
         fps = float("nan")
-    if not (fps > 0 and fps <= 1000):
-        fail(path, n, fps_col, "a frame rate in (0, 1000] frames per second", describe(fps_text))
+    if not (fps >= 0.01 and fps <= 1000):
+        fail(path, n, fps_col, "a frame rate from 0.01 to 1000 frames per second",
+             describe(fps_text))
     if not count_text.isdigit():
         fail(path, n, count_col, "a frame count (a whole number)", describe(count_text))
     frames = {}

@@ -420,10 +420,10 @@ struct Reader::Impl {
             fail(rate.column, rate.text.size(), "header-frame-rate",
                  fmt::format("expected a frame rate in frames per second, found {}",
                              quoted(rate.text)));
-        if (*fps <= 0 || *fps > 1000)
-            fail(
-                rate.column, rate.text.size(), "header-frame-rate",
-                fmt::format("expected a frame rate above 0 and at most 1000, found {}", rate.text));
+        if (!(*fps >= kMinFrameRate && *fps <= kMaxFrameRate))
+            fail(rate.column, rate.text.size(), "header-frame-rate",
+                 fmt::format("expected a frame rate from {} to {} frames per second, found {}",
+                             kMinFrameRate, kMaxFrameRate, rate.text));
         header.frame_rate = *fps;
 
         const Token& count = t.back();

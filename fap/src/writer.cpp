@@ -69,9 +69,10 @@ struct Writer::Impl {
         if (header.frame_count < 0 || header.frame_count > kMaxFrameCount)
             throw std::invalid_argument(fmt::format("fap::Writer: frame count {} outside 0..{}",
                                                     header.frame_count, kMaxFrameCount));
-        if (!(header.frame_rate > 0 && header.frame_rate <= 1000))
-            throw std::invalid_argument(
-                fmt::format("fap::Writer: frame rate {} outside (0, 1000]", header.frame_rate));
+        if (!(header.frame_rate >= kMinFrameRate && header.frame_rate <= kMaxFrameRate))
+            throw std::invalid_argument(fmt::format("fap::Writer: frame rate {} outside [{}, {}]",
+                                                    header.frame_rate, kMinFrameRate,
+                                                    kMaxFrameRate));
         std::string name = compatible_name(header.name);
         report.name_changed = name != header.name;
         report.version_changed = header.version != "2.1";

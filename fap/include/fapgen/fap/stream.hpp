@@ -14,11 +14,15 @@ namespace fapgen::fap {
 // Limits that the reader enforces and the writer keeps to.
 inline constexpr std::int64_t kMaxFrameCount = 1'000'000'000; // 1.3 years at 25 fps
 inline constexpr double kMaxValue = 2147483647.0; // values must fit 32-bit integer readers
+// Frame rates, in frames per second: at the lowest rate the longest stream still lasts a
+// whole number of 100 ns ticks that fits 64 bits (10^9 frames at 0.01 fps: 3.2 millennia).
+inline constexpr double kMinFrameRate = 0.01;
+inline constexpr double kMaxFrameRate = 1000.0;
 
 struct Header {
     std::string version = "2.1"; // kept as written ("2.0", "2.1", ...)
     std::string name = "fapgen";
-    double frame_rate = 25.0; // frames per second, in (0, 1000]
+    double frame_rate = 25.0; // frames per second, in [kMinFrameRate, kMaxFrameRate]
     std::int64_t frame_count = 0;
 
     double duration_seconds() const { return static_cast<double>(frame_count) / frame_rate; }
