@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 #include <limits>
 #include <string_view>
+#include <system_error>
 #include <utility>
 #include <vector>
 
@@ -289,21 +290,33 @@ struct Reader::Impl {
         return true;
     }
 
-    // Moves what the stream holds into `chunk`; false at the end of the input.
+    // Moves what the stream holds into `chunk`; false at the end of the input. A failed read
+    // is an error at the line being read ("read-error"), not the end of the stream.
     bool refill() {
         std::streambuf* buf = in.rdbuf();
         if (!buf) return false;
         chunk_pos = chunk_len = 0;
-        std::streamsize ready = buf->in_avail();
-        if (ready <= 0) {
-            // Nothing buffered: one character makes the stream read (or say it has ended).
-            if (buf->sgetc() == std::char_traits<char>::eof()) return false;
-            ready = std::max<std::streamsize>(buf->in_avail(), 1);
+        try {
+            std::streamsize ready = buf->in_avail();
+            if (ready <= 0) {
+                // Nothing buffered: one character makes the stream read (or say it has ended).
+                if (buf->sgetc() == std::char_traits<char>::eof()) return false;
+                ready = std::max<std::streamsize>(buf->in_avail(), 1);
+            }
+            const auto want = std::min<std::size_t>(static_cast<std::size_t>(ready), kChunkSize);
+            chunk_len = static_cast<std::size_t>(
+                buf->sgetn(chunk.data(), static_cast<std::streamsize>(want)));
+        } catch (const std::system_error& e) {
+            read_failed(e.code().value() != 0 ? e.code().message() : e.what());
+        } catch (const std::exception& e) {
+            read_failed(e.what());
         }
-        const auto want = std::min<std::size_t>(static_cast<std::size_t>(ready), kChunkSize);
-        chunk_len =
-            static_cast<std::size_t>(buf->sgetn(chunk.data(), static_cast<std::streamsize>(want)));
         return chunk_len > 0;
+    }
+
+    [[noreturn]] void read_failed(const std::string& why) const {
+        throw error_at({file, line_number + 1, 0}, "", 1, "read-error",
+                       fmt::format("expected readable text, found an I/O error ({})", why));
     }
 
     // The current line without the byte-order mark that may open the file.
