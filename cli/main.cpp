@@ -11,10 +11,11 @@
 namespace fapgen::cli {
 namespace {
 
-constexpr std::array<Command, 7> kCommands{{
+constexpr std::array<Command, 8> kCommands{{
     {"synth", "write a .fap stream from a prosodic-word annotation and its timing", run_synth},
     {"analyze", "measure a stream's head nods per prosodic word and its lips per syllable",
      run_analyze},
+    {"plot", "draw a stream's head nods, lips and visemes against its utterance as SVG", run_plot},
     {"model", "print the model's settings (head and lips) with their sources", run_model},
     {"validate", "check .fap files and report what each player would fail on", run_validate},
     {"info", "summarise a .fap stream: header, FAPs present, value ranges", run_info},
