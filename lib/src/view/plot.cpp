@@ -523,18 +523,22 @@ void Plot::draw_visemes(double top, double bottom) {
     row_end.fill(-1e9);
     for (const Band& b : bands) {
         if (b.viseme == lips::Viseme::sil) continue;
-        const lips::VisemeInfo& info = lips::viseme_info(b.viseme);
         const double x0 = x(b.start), x1 = x(b.end);
         w("<rect class=\"viseme\" data-viseme=\"{}\" x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" "
           "fill=\"{}\" stroke=\"#ffffff\" stroke-width=\"0.5\"/>",
-          info.key, num(x0), num(top), num(x1 - x0), num(bottom - top),
+          lips::viseme_info(b.viseme).key, num(x0), num(top), num(x1 - x0), num(bottom - top),
           kVisemeFill[static_cast<std::size_t>(b.viseme)]);
-        const double half = svg::text_width(info.key, 10) / 2, mid = (x0 + x1) / 2;
+    }
+    // The labels over every band, so that no band hides its neighbour's label.
+    for (const Band& b : bands) {
+        if (b.viseme == lips::Viseme::sil) continue;
+        const std::string_view key = lips::viseme_info(b.viseme).key;
+        const double half = svg::text_width(key, 10) / 2, mid = (x(b.start) + x(b.end)) / 2;
         for (std::size_t row = 0; row < kRows.size(); ++row) {
-            if (mid - half < row_end[row] + 2) continue;
+            if (mid - half < row_end[row] + 4) continue;
             w("<text class=\"viseme-label\" x=\"{}\" y=\"{}\" text-anchor=\"middle\" "
               "font-size=\"10\">{}</text>",
-              num(mid), num(top + kRows[row]), info.key);
+              num(mid), num(top + kRows[row]), key);
             row_end[row] = mid + half;
             break;
         }
