@@ -3,6 +3,7 @@ add_executable(fapgen
   input.cpp
   utterance_options.cpp
   options.cpp
+  progress.cpp
   fap_commands.cpp
   synth_commands.cpp)
 target_link_libraries(fapgen PRIVATE fapgen::fap fapgen::synth Boost::program_options)

@@ -10,3 +10,11 @@ foreach(case ${fap_cli_cases})
                    -DWORK=${CMAKE_CURRENT_BINARY_DIR}/work/${case}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/fap_cli.cmake)
 endforeach()
+
+# The progress line: its text for given figures and widths, and when it is drawn and erased
+# (unit tests on a fake terminal and clock).
+add_executable(cli_progress_tests progress_test.cpp ${PROJECT_SOURCE_DIR}/cli/progress.cpp)
+target_include_directories(cli_progress_tests PRIVATE ${PROJECT_SOURCE_DIR}/cli)
+target_link_libraries(cli_progress_tests PRIVATE fapgen::fap GTest::gtest_main)
+fapgen_target_defaults(cli_progress_tests)
+gtest_discover_tests(cli_progress_tests TEST_PREFIX "cli.progress." DISCOVERY_TIMEOUT 30)
