@@ -8,6 +8,7 @@
 #include "fapgen/fap/writer.hpp"
 #include "input.hpp"
 #include "options.hpp"
+#include "progress.hpp"
 
 #include <algorithm>
 #include <bitset>
@@ -108,7 +109,7 @@ struct Validation {
     std::size_t warnings = 0;
 };
 
-Validation validate_file(const std::string& path, const Target& target) {
+Validation validate_file(const std::string& path, const Target& target, bool quiet) {
     Validation v;
     v.file = path;
     try {
@@ -118,7 +119,10 @@ Validation validate_file(const std::string& path, const Target& target) {
         std::vector<Diagnostic> seen;
         auto sink = [&](const Diagnostic& d) { seen.push_back(d); };
         try {
-            fap::Reader reader(input.stream(), input.display_name(), sink);
+            Progress progress(input.display_name(), regular_file_size(path), ProgressUnit::bytes,
+                              quiet);
+            CountingInput counted(input.stream(), progress);
+            fap::Reader reader(counted.stream(), input.display_name(), sink);
             v.header = reader.header();
             while (auto frame = reader.next())
                 ++v.frames_present;
@@ -152,7 +156,7 @@ int run_validate_command(const std::vector<std::string>& args) {
     cl.options.add_options()("strict", "count warnings as failures")(
         "target", po::value(&target_text),
         fmt::format("report only what these players would fail on: {}", target_choices()).c_str())(
-        "quiet,q", "print nothing but errors")(
+        "quiet,q", "print nothing but errors (and no progress line)")(
         "verbose,v", "also print notes: departures from the most compatible form that no "
                      "known player fails on")("file", po::value(&files)->multitoken(),
                                               "files to check ('-' is standard input)");
@@ -175,7 +179,7 @@ int run_validate_command(const std::vector<std::string>& args) {
     JsonWriter j;
     j.begin_object().key("files").begin_array();
     for (const std::string& path : files) {
-        Validation v = validate_file(path, *target);
+        Validation v = validate_file(path, *target, quiet);
         const bool valid = v.opened && !v.error && !(strict && v.warnings > 0);
         if (!v.opened) any_trouble = true;
         if (v.opened && !valid) any_invalid = true;
@@ -237,7 +241,9 @@ int run_info_command(const std::vector<std::string>& args) {
                    "number of frames that animate it and its min / max / mean, in its FAP unit "
                    "and, for angle FAPs, in degrees."};
     std::string file, format_text;
-    cl.options.add_options()("file", po::value(&file), "the stream ('-' is standard input)");
+    bool quiet = false;
+    cl.options.add_options()("quiet,q", po::bool_switch(&quiet), "no progress line")(
+        "file", po::value(&file), "the stream ('-' is standard input)");
     add_format_option(cl, format_text);
     cl.positional.add("file", 1);
     po::variables_map vm;
@@ -252,7 +258,10 @@ int run_info_command(const std::vector<std::string>& args) {
     fap::FapStatistics stats;
     std::optional<fap::Header> header;
     try {
-        fap::Reader reader(input.stream(), input.display_name());
+        Progress progress(input.display_name(), regular_file_size(file), ProgressUnit::bytes,
+                          quiet);
+        CountingInput counted(input.stream(), progress);
+        fap::Reader reader(counted.stream(), input.display_name());
         header = reader.header();
         stats = fap::read_statistics(reader);
     } catch (const Error& e) {
@@ -333,7 +342,7 @@ int run_convert_command(const std::vector<std::string>& args) {
                              "output file ('-' is standard output)")(
         "target", po::value(&target_text),
         fmt::format("write the form these players need: {}", target_choices()).c_str())(
-        "verbose,v", "also print what the reader warned about")(
+        "verbose,v", "also print what the reader warned about")("quiet,q", "no progress line")(
         "in", po::value(&in_path), "input stream ('-' is standard input)");
     cl.positional.add("in", 1);
     po::variables_map vm;
@@ -345,16 +354,23 @@ int run_convert_command(const std::vector<std::string>& args) {
         return kExitTrouble;
     }
     const bool verbose = vm.count("verbose") > 0;
+    const bool quiet = vm.count("quiet") > 0;
     InputFile input(in_path);
     fap::WriteReport report;
     try {
-        fap::Reader reader(input.stream(), input.display_name(), [&](const Diagnostic& d) {
-            if (verbose) fmt::print(stderr, "{}\n", d);
+        Progress progress(input.display_name(), regular_file_size(in_path), ProgressUnit::bytes,
+                          quiet);
+        CountingInput counted(input.stream(), progress);
+        fap::Reader reader(counted.stream(), input.display_name(), [&](const Diagnostic& d) {
+            if (!verbose) return;
+            progress.clear();
+            fmt::print(stderr, "{}\n", d);
         });
         fap::OutputFile output(out_path);
         fap::Writer writer(output.stream(), reader.header(), fap::WriteOptions{target->player});
         while (auto frame = reader.next())
             writer.write(*frame);
+        progress.finish();
         report = writer.finish();
         output.commit();
     } catch (const Error& e) {
@@ -496,8 +512,14 @@ int run_diff_command(const std::vector<std::string>& args) {
     std::optional<fap::StreamDifference> diff;
     try {
         InputFile in_a(a_path), in_b(b_path);
-        fap::Reader ra(in_a.stream(), in_a.display_name());
-        fap::Reader rb(in_b.stream(), in_b.display_name());
+        const std::optional<std::uint64_t> size_a = regular_file_size(a_path),
+                                           size_b = regular_file_size(b_path);
+        Progress progress(fmt::format("{} vs {}", in_a.display_name(), in_b.display_name()),
+                          size_a && size_b ? std::optional(*size_a + *size_b) : std::nullopt,
+                          ProgressUnit::bytes, quiet);
+        CountingInput counted_a(in_a.stream(), progress), counted_b(in_b.stream(), progress);
+        fap::Reader ra(counted_a.stream(), in_a.display_name());
+        fap::Reader rb(counted_b.stream(), in_b.display_name());
         diff = fap::compare_streams(ra, rb, *tolerances);
         if (!only_specs.empty()) diff->keep_only(*only);
     } catch (const Error& e) {

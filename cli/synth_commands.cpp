@@ -14,6 +14,7 @@
 #include "fapgen/synth/timing_input.hpp"
 #include "input.hpp"
 #include "options.hpp"
+#include "progress.hpp"
 #include "utterance_options.hpp"
 
 #include <charconv>
@@ -57,7 +58,7 @@ int run_synth_command(const std::vector<std::string>& args) {
                    "status 1."};
     UtteranceOptions uo;
     std::string out_path = "-", stream_name;
-    bool strict = false;
+    bool strict = false, quiet = false;
     std::vector<std::string> layer_modes;
     for (const LayerInfo* layer : layer_table())
         layer_modes.emplace_back(layer->default_mode);
@@ -73,7 +74,8 @@ int run_synth_command(const std::vector<std::string>& args) {
         "stream name in the header (default: the output file's name, or fapgen.fap on standard "
         "output); with it, the bytes do not depend on where the stream is written")(
         "strict", po::bool_switch(&strict),
-        "input a layer can only guess at is an error, not a warning (a phone no table maps)");
+        "input a layer can only guess at is an error, not a warning (a phone no table maps)")(
+        "quiet,q", po::bool_switch(&quiet), "no progress line");
     for (std::size_t i = 0; i < layer_table().size(); ++i) {
         const LayerInfo& layer = *layer_table()[i];
         cl.options.add_options()(
@@ -114,6 +116,10 @@ int run_synth_command(const std::vector<std::string>& args) {
         return kExitTrouble;
     }
     try {
+        // Started before the input is read, so that a run that is quick as a whole never shows
+        // a line; frames are counted once the face knows how many it renders.
+        Progress progress(out_path == "-" ? "<stdout>" : out_path, std::nullopt,
+                          ProgressUnit::frames, quiet);
         ModelSettings settings = load_settings(uo.model_path);
         Utterance utterance = read_utterance(uo, *language, settings, fps);
         SynthesisOptions options;
@@ -124,6 +130,7 @@ int run_synth_command(const std::vector<std::string>& args) {
         Face face(utterance, settings, options, [&](const Diagnostic& d) {
             Diagnostic shown = d;
             if (shown.where.file.empty()) shown.where.file = uo.pw_path;
+            progress.clear();
             fmt::print(stderr, "{}\n", shown);
         });
 
@@ -140,7 +147,13 @@ int run_synth_command(const std::vector<std::string>& args) {
         write_options.keep_high_level =
             face.channels().writes(fap::kVisemeFap) || face.channels().writes(fap::kExpressionFap);
         fap::Writer writer(output.stream(), header, write_options);
-        face.render([&](const fap::Frame& f) { writer.write(f); });
+        progress.set_total(static_cast<std::uint64_t>(face.frame_count()));
+        std::uint64_t rendered = 0;
+        face.render([&](const fap::Frame& f) {
+            writer.write(f);
+            progress.update(++rendered);
+        });
+        progress.finish();
         writer.finish();
         output.commit();
     } catch (const Error& e) {

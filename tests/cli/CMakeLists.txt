@@ -18,3 +18,20 @@ target_include_directories(cli_progress_tests PRIVATE ${PROJECT_SOURCE_DIR}/cli)
 target_link_libraries(cli_progress_tests PRIVATE fapgen::fap GTest::gtest_main)
 fapgen_target_defaults(cli_progress_tests)
 gtest_discover_tests(cli_progress_tests TEST_PREFIX "cli.progress." DISCOVERY_TIMEOUT 30)
+
+# What synth and validate show on long runs: a progress line on a pseudo-terminal, in colour
+# unless NO_COLOR is set, and nothing on a pipe or with --quiet.
+find_package(Python3 COMPONENTS Interpreter)
+if(NOT Python3_Interpreter_FOUND)
+  message(STATUS "python3 not found: the progress-line tests under a terminal are left out")
+  return()
+endif()
+foreach(command synth validate)
+  foreach(case terminal pipe quiet no-color)
+    add_test(NAME cli.progress.${command}.${case}
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/progress_test.py
+                     $<TARGET_FILE:fapgen> ${PROJECT_SOURCE_DIR}/examples
+                     ${CMAKE_CURRENT_BINARY_DIR}/work/progress-${command}-${case} ${command} ${case})
+    set_tests_properties(cli.progress.${command}.${case} PROPERTIES TIMEOUT 120)
+  endforeach()
+endforeach()
