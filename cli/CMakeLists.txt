@@ -4,7 +4,8 @@ add_executable(fapgen
   utterance_options.cpp
   options.cpp
   fap_commands.cpp
-  synth_commands.cpp)
+  synth_commands.cpp
+  preview_command.cpp)
 target_link_libraries(fapgen PRIVATE fapgen::fap fapgen::synth Boost::program_options)
 target_compile_definitions(fapgen PRIVATE FAPGEN_VERSION="${PROJECT_VERSION}")
 fapgen_target_defaults(fapgen)

@@ -28,5 +28,6 @@ int run_diff(const std::vector<std::string>& args);
 int run_synth(const std::vector<std::string>& args);
 int run_analyze(const std::vector<std::string>& args);
 int run_model(const std::vector<std::string>& args);
+int run_preview(const std::vector<std::string>& args);
 
 } // namespace fapgen::cli

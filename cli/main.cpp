@@ -11,10 +11,11 @@
 namespace fapgen::cli {
 namespace {
 
-constexpr std::array<Command, 7> kCommands{{
+constexpr std::array<Command, 8> kCommands{{
     {"synth", "write a .fap stream from a prosodic-word annotation and its timing", run_synth},
     {"analyze", "measure a stream's head nods per prosodic word and its lips per syllable",
      run_analyze},
+    {"preview", "write an HTML page that plays a stream on a face, with its audio", run_preview},
     {"model", "print the model's settings (head and lips) with their sources", run_model},
     {"validate", "check .fap files and report what each player would fail on", run_validate},
     {"info", "summarise a .fap stream: header, FAPs present, value ranges", run_info},

@@ -17,6 +17,18 @@ target_link_libraries(synth PRIVATE tomlplusplus::tomlplusplus)
 fapgen_target_defaults(synth)
 include(layers.cmake) # the table of layers, one per folder of src/layers/
 fapgen_register_layers(synth)
+# The preview page (lib/src/view/preview/: HTML, CSS, JS as what they are), embedded as a .cpp.
+set(FAPGEN_PREVIEW_DIR ${CMAKE_CURRENT_SOURCE_DIR}/src/view/preview)
+set(FAPGEN_PREVIEW_CPP ${CMAKE_CURRENT_BINARY_DIR}/preview/preview_page.cpp)
+add_custom_command(
+  OUTPUT ${FAPGEN_PREVIEW_CPP}
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${FAPGEN_PREVIEW_DIR} -DOUTPUT=${FAPGEN_PREVIEW_CPP}
+          -P ${FAPGEN_PREVIEW_DIR}/embed.cmake
+  DEPENDS ${FAPGEN_PREVIEW_DIR}/embed.cmake ${FAPGEN_PREVIEW_DIR}/page.html
+          ${FAPGEN_PREVIEW_DIR}/preview.css ${FAPGEN_PREVIEW_DIR}/preview.js
+  COMMENT "Embedding the preview page"
+  VERBATIM)
+target_sources(synth PRIVATE ${FAPGEN_PREVIEW_CPP})
 include(readings/readings.cmake) # Unihan readings table, generated at build time
 fapgen_add_readings(synth)
 
