@@ -224,7 +224,9 @@ class Browser:
                 if e.get("method") == "Network.requestWillBeSent"]
 
     def screenshot(self, path):
-        shot = self.send("Page.captureScreenshot", {"format": "png", "captureBeyondViewport": True})
+        height = self.evaluate("Math.ceil(document.body.getBoundingClientRect().bottom)")
+        shot = self.send("Page.captureScreenshot", {"format": "png", "clip": {
+            "x": 0, "y": 0, "width": 1140, "height": height + 12, "scale": 1}})
         with open(path, "wb") as f:
             f.write(base64.b64decode(shot["data"]))
 

@@ -386,7 +386,8 @@
 
   // Draws the frame the clock shows now: the audio's position when there is audio.
   function sync() {
-    draw(frameAt(audio && clock === "audio" || audio && !playing ? audio.currentTime : time()));
+    const byAudio = audio && (!playing || clock === "audio");
+    draw(frameAt(byAudio ? audio.currentTime : time()));
     return current;
   }
 
