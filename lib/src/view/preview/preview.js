@@ -257,7 +257,8 @@
       rows.set(Number(row.dataset.fap), row);
   }
   $("summary").textContent = data.name + " \u00b7 " + data.fps + " fps \u00b7 " + data.frames + " frames (" +
-    (data.frames / fps).toFixed(2) + " s) \u00b7 " + shown.length + (visemes ? " FAPs and visemes" : " FAPs") +
+    (data.frames / fps).toFixed(2) + " s) \u00b7 " + shown.length + (shown.length === 1 ? " FAP" : " FAPs") +
+    (visemes ? " and visemes" : "") +
     (data.audio ? " \u00b7 with audio" : "");
 
   function showValues(k) {
