@@ -308,6 +308,8 @@ URL_PATTERNS = [
     (re.compile(r"\bimport\s*\("), "import("),
     (re.compile(r"createElementNS|navigator\.sendBeacon|new\s+(?:WebSocket|EventSource|Worker)"),
      "a network or namespace API"),
+    (re.compile(r"<(?:link|iframe|object|embed|base|img|source|track|frame)\b", re.I),
+     "an element that loads or points elsewhere"),
 ]
 
 
@@ -333,7 +335,8 @@ def case_offline(args, work):
     check_offline(page)
     # A scan that finds nothing must be able to: the same scan flags each kind of URL.
     for bad in ('<img src="x.png">', "https://example.org", "url(x.woff)", "fetch('/x')",
-                '<a href="/">', "@import 'x.css';", "import('./m.js')"):
+                '<a href="/">', "@import 'x.css';", "import('./m.js')", "<link rel=preload>",
+                "<script src='//cdn.example.org/x.js'>", "new WebSocket(u)"):
         probe = os.path.join(work, "probe.html")
         with open(probe, "w", encoding="utf-8") as f:
             f.write(open(page, encoding="utf-8").read() + bad)
