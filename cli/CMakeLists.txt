@@ -6,7 +6,8 @@ add_executable(fapgen
   progress.cpp
   fap_commands.cpp
   synth_commands.cpp
-  plot_command.cpp)
+  plot_command.cpp
+  preview_command.cpp)
 target_link_libraries(fapgen PRIVATE fapgen::fap fapgen::synth Boost::program_options)
 target_compile_definitions(fapgen PRIVATE FAPGEN_VERSION="${PROJECT_VERSION}")
 fapgen_target_defaults(fapgen)
