@@ -196,22 +196,15 @@ int run_plot_command(const std::vector<std::string>& args) {
         const StreamTracks tracks = read_tracks(reader, faps);
         std::optional<UtteranceMarks> marks;
         if (with_utterance) {
-            const double rate = tracks.header.frame_rate;
-            if (rate != std::round(rate))
-                throw error_at(
-                    {stream_input.display_name(), 1, 1}, "", 1, "fractional-fps",
-                    fmt::format("expected a whole number of frames per second, found {}", rate));
-            const int fps = static_cast<int>(rate);
+            const int fps = utterance_fps(tracks.header.frame_rate, stream_input.display_name());
             const Utterance utterance = read_utterance(uo, *language, settings, fps);
             marks = mark_utterance(utterance, tracks, FrameClock{fps}, settings,
                                    [](const Diagnostic& d) { fmt::print(stderr, "{}\n", d); });
         }
-        PlotOptions options;
+        PlotOptions options = plot_options(settings);
         options.panels = have_faps ? panels : default_plot_panels(tracks, marks.has_value());
         options.title =
             have_title ? title : fs::path(stream_input.display_name()).filename().string();
-        options.gain_au_per_face_height = settings.gain_au_per_face_height;
-        options.closure_margin = settings.lips.closure_margin;
         std::string picture = plot_svg(tracks, marks ? &*marks : nullptr, options);
         if (renderer) picture = render_png(*renderer, picture);
         fap::OutputFile output(out_path);

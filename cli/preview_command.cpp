@@ -2,6 +2,7 @@
 #include "command.hpp"
 #include "fapgen/fap/output.hpp"
 #include "fapgen/fap/reader.hpp"
+#include "fapgen/synth/plot.hpp"
 #include "fapgen/synth/preview.hpp"
 #include "fapgen/synth/view.hpp"
 #include "input.hpp"
@@ -41,7 +42,9 @@ int run_preview_command(const std::vector<std::string>& args) {
         "shapes), the eyelids and brows with FAPs 19-22 and 31-36. Play, pause, a scrubber, "
         "frame steps (arrow keys), speed 0.25x-2x and the current FAP values; with --wav the "
         "speech is embedded and the face follows its clock; with --pw (and --timing) the "
-        "current prosodic word, syllable and viseme are shown. The page loads nothing: "
+        "current prosodic word, syllable and viseme are shown. Under the face, the plot "
+        "`fapgen plot` draws by default, with a cursor at the current frame. The page loads "
+        "nothing: "
         "everything is inlined, the audio as a data: URL, and window.fapgen lets scripts seek "
         "it and read back what it drew."};
     UtteranceOptions uo;
@@ -79,20 +82,23 @@ int run_preview_command(const std::vector<std::string>& args) {
         InputFile stream_input(stream_path);
         input.stream_name = stream_input.display_name();
         fap::Reader reader(stream_input.stream(), stream_input.display_name());
-        const double rate = reader.header().frame_rate;
-        if (with_utterance && rate != std::round(rate))
-            throw error_at(
-                {stream_input.display_name(), 1, 1}, "", 1, "fractional-fps",
-                fmt::format("expected a whole number of frames per second, found {}", rate));
-        const StreamTracks tracks = read_tracks(reader, preview_faps());
+        const int fps =
+            with_utterance ? utterance_fps(reader.header().frame_rate, input.stream_name) : 0;
+        // The face's FAPs and those of the plot drawn under it.
+        std::vector<int> faps(preview_faps().begin(), preview_faps().end());
+        for (int fap : plot_faps(default_panel_candidates()))
+            faps.push_back(fap);
+        const StreamTracks tracks = read_tracks(reader, faps);
         std::optional<UtteranceMarks> marks;
         if (with_utterance) {
-            const int fps = static_cast<int>(rate);
             Utterance utterance = read_utterance(uo, *language, settings, fps);
             marks = mark_utterance(utterance, tracks, FrameClock{fps}, settings,
                                    [](const Diagnostic& d) { fmt::print(stderr, "{}\n", d); });
         }
-        // The plot (`fapgen plot`) is added to input.plot_svg here once it is built.
+        // The plot `fapgen plot` draws by default, under the face, with the page's cursor.
+        PlotOptions plot = plot_options(settings);
+        plot.panels = default_plot_panels(tracks, marks.has_value());
+        input.plot_svg = plot_svg(tracks, marks ? &*marks : nullptr, plot);
         const std::string page = preview_html(tracks, marks ? &*marks : nullptr, input);
         fap::OutputFile output(out_path);
         output.stream() << page;

@@ -556,13 +556,9 @@ int run_analyze_command(const std::vector<std::string>& args) {
         InputFile stream_input(stream_path);
         fap::Reader reader(stream_input.stream(), stream_input.display_name());
         const fap::Header header = reader.header();
-        const double rate = header.frame_rate;
-        if (rate != std::round(rate))
-            throw error_at(
-                {stream_input.display_name(), 1, 1}, "", 1, "fractional-fps",
-                fmt::format("expected a whole number of frames per second, found {}", rate));
-        Utterance utterance = read_utterance(uo, *language, settings, static_cast<int>(rate));
-        FrameClock clock{static_cast<int>(rate)};
+        const int rate = utterance_fps(header.frame_rate, stream_input.display_name());
+        Utterance utterance = read_utterance(uo, *language, settings, rate);
+        FrameClock clock{rate};
         // Grown as frames arrive: the header's count alone is no reason to allocate. The mouth
         // is kept for the frames that show the utterance only.
         const std::int64_t mouth_limit = clock.frames_to_show(utterance.end);

@@ -6,6 +6,7 @@
 #include "fapgen/synth/timing_input.hpp"
 #include "input.hpp"
 
+#include <cmath>
 #include <fmt/format.h>
 
 namespace fapgen::cli {
@@ -92,6 +93,14 @@ std::optional<int> check_utterance_options(std::string_view command, const Utter
         return kExitTrouble;
     }
     return std::nullopt;
+}
+
+int utterance_fps(double frame_rate, const std::string& stream_name) {
+    if (frame_rate != std::round(frame_rate))
+        throw error_at(
+            {stream_name, 1, 1}, "", 1, "fractional-fps",
+            fmt::format("expected a whole number of frames per second, found {}", frame_rate));
+    return static_cast<int>(frame_rate);
 }
 
 } // namespace fapgen::cli

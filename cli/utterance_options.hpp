@@ -41,6 +41,10 @@ std::optional<synth::Language> parse_language(std::string_view command, const st
 synth::Utterance read_utterance(const UtteranceOptions& o, synth::Language language,
                                 const synth::ModelSettings& settings, int fps);
 
+// A stream's frame rate as the whole number of frames per second its utterance is timed at;
+// throws fapgen::Error ("fractional-fps") at the stream's header otherwise.
+int utterance_fps(double frame_rate, const std::string& stream_name);
+
 // Usage checks shared by the commands that read an utterance; returns an exit status on
 // trouble.
 std::optional<int> check_utterance_options(std::string_view command, const UtteranceOptions& o);

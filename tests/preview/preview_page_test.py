@@ -226,7 +226,8 @@ class Browser:
     def screenshot(self, path):
         height = self.evaluate("Math.ceil(document.body.getBoundingClientRect().bottom)")
         shot = self.send("Page.captureScreenshot", {"format": "png", "clip": {
-            "x": 0, "y": 0, "width": 1140, "height": height + 12, "scale": 1}})
+            "x": 0, "y": 0, "width": 1140, "height": height + 12, "scale": 1},
+            "captureBeyondViewport": True})
         with open(path, "wb") as f:
             f.write(base64.b64decode(shot["data"]))
 
@@ -374,13 +375,6 @@ def case_errors(args, work):
     print("errors: located, exit 1, no page written; same bytes twice")
 
 
-# A plot as `fapgen plot` writes it: its times, the x of those times, and two panels.
-HAND_PLOT = """<svg viewBox="0 0 1000 300" data-time-start="0" data-time-end="{end}" \
-data-plot-left="60" data-plot-right="980"><g class="panel" data-top="10" data-bottom="140">\
-<rect x="60" y="10" width="920" height="130" fill="#f4f4f4"/></g><g class="panel" data-top="160" \
-data-bottom="290"><rect x="60" y="160" width="920" height="130" fill="#eef"/></g></svg>"""
-
-
 def open_page(args, work, page):
     browser = Browser(args.chromium, work)
     browser.open("file://" + os.path.abspath(page))
@@ -417,16 +411,18 @@ def case_fap(args, work):
     page = preview(args, stream, os.path.join(work, "vp.html"),
                    ["--wav", wav, "--pw", os.path.join(args.examples, "victoria-peak.pw"),
                     "--timing", timing, "--title", "太平山頂是香港最受歡迎名勝景點 (Victoria Peak)"])
-    # The plot's cursor, on a copy of the page with a hand-made plot that carries fapgen plot's
-    # attributes (the command has no plot to embed yet).
+    # The plot `fapgen plot` draws, inlined: its time axis and panels, read from the page's text.
     text = open(page, encoding="utf-8").read()
-    slot = '<section id="plot" aria-label="The stream\'s tracks">\n'
-    if slot not in text:
-        fail("the page has no plot section")
-    end = (frames - 1) / fps
-    plot_page = os.path.join(work, "vp-plot.html")
-    with open(plot_page, "w", encoding="utf-8") as f:
-        f.write(text.replace(slot, slot + HAND_PLOT.format(end=end)))
+    root = re.search(r'<svg[^>]*data-time-start="([^"]+)"[^>]*data-time-end="([^"]+)"'
+                     r'[^>]*data-plot-left="([^"]+)"[^>]*data-plot-right="([^"]+)"', text)
+    if not root:
+        fail("the page has no plot with fapgen plot's time axis")
+    t0, t1, left, right = (float(v) for v in root.groups())
+    panels = [(float(a), float(b)) for a, b in re.findall(
+        r'<g class="panel"[^>]*data-top="([^"]+)"[^>]*data-bottom="([^"]+)"', text)]
+    if len(panels) < 3:
+        fail("the plot under the face has {} panels, expected head pitch, jaw, closure and "
+             "visemes".format(len(panels)))
 
     pitch = fap["values"][48]
     jaw = fap["values"][3]
@@ -534,18 +530,18 @@ def case_fap(args, work):
         if args.screenshot:
             shutil.copyfile(shot, args.screenshot)
         print("screenshot: " + shot)
-        browser.navigate("file://" + os.path.abspath(plot_page))
-        # The plot's cursor: at frame k, x = left + (k / fps - start) / (end - start) * width.
-        for k in (0, frames // 3, frames - 1):
+        # The plot's cursor: at frame k, x = left + (k / fps - start) / (end - start) * width,
+        # one line per panel from its top to its bottom.
+        for k in (0, frames // 3, chosen["head-pitch peak"], frames - 1):
             x = browser.evaluate("fapgen.seek({}); fapgen.drawn().plotCursorX".format(k))
-            want = 60 + (k / fps) / end * 920
+            want = left + (k / fps - t0) / (t1 - t0) * (right - left)
             if x is None or abs(x - want) > 0.01:
                 fail("plot cursor at frame {}: x {} , expected {}".format(k, x, want))
         lines = browser.evaluate(
             "Array.from(document.querySelectorAll('#plot .plot-cursor'), "
             "l => [l instanceof SVGLineElement, +l.getAttribute('y1'), +l.getAttribute('y2')])")
-        if lines != [[True, 10, 140], [True, 160, 290]]:
-            fail("plot cursor lines: {}".format(lines))
+        if lines != [[True, a, b] for a, b in panels]:
+            fail("plot cursor lines: {}, expected one per panel {}".format(lines, panels))
 
         # The long pause, on the page of the example's own timing.
         browser.navigate("file://" + os.path.abspath(paused_page))

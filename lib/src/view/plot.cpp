@@ -773,6 +773,13 @@ std::vector<PlotPanel> default_plot_panels(const StreamTracks& tracks, bool have
     return out;
 }
 
+PlotOptions plot_options(const ModelSettings& settings) {
+    PlotOptions options;
+    options.gain_au_per_face_height = settings.gain_au_per_face_height;
+    options.closure_margin = settings.lips.closure_margin;
+    return options;
+}
+
 double nice_step(double span, int count) {
     const double raw = span / std::max(count, 1);
     if (!(raw > 0) || !std::isfinite(raw)) return 1;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "fapgen/fap/diagnostic.hpp"
+#include "fapgen/synth/model.hpp"
 #include "fapgen/synth/view.hpp"
 
 #include <cstdint>
@@ -63,6 +64,9 @@ struct PlotOptions {
     double min_px_per_second = 100;
     double max_width = 20000;
 };
+
+// The options whose numbers come from the model: the head's gain and the lips' closure margin.
+PlotOptions plot_options(const ModelSettings& settings);
 
 // A nice tick step: 1, 2 or 5 times a power of ten, giving about `count` intervals over
 // `span` (span > 0, count >= 1).
