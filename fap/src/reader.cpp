@@ -2,6 +2,7 @@
 
 #include "fapgen/fap/utf8.hpp"
 
+#include <array>
 #include <charconv>
 #include <cmath>
 #include <cstring>
@@ -519,7 +520,88 @@ struct Reader::Impl {
         return *v;
     }
 
+    // Checks frame number `n`, the token at `column` of `size` bytes, against the previous
+    // frame and the header's count; returns the frame's index.
+    std::int64_t frame_index(std::int64_t n, std::size_t column, std::size_t size) {
+        if (previous_index < 0 && n == 1) {
+            index_base = 1;
+            deviate(Deviation::numbered_from_1, column, size);
+        }
+        const std::int64_t index = n - index_base;
+        if (index <= previous_index)
+            fail(column, size, "frame-order",
+                 fmt::format("expected a frame number after {} (line {}), found {}",
+                             previous_index + index_base, previous_line, n));
+        if (header.frame_count == 0)
+            fail(column, size, "frame-beyond-count",
+                 fmt::format("expected no frame, as the header (line {}) announces 0 frames, "
+                             "found frame {}",
+                             header_line, n));
+        if (index >= header.frame_count)
+            fail(column, size, "frame-beyond-count",
+                 fmt::format(
+                     "expected at most frame {}, as the header (line {}) announces {}, "
+                     "found frame {}",
+                     header.frame_count - 1 + index_base, header_line,
+                     plural(static_cast<std::size_t>(header.frame_count), "frame", "frames"), n));
+        if (index > previous_index + 1)
+            deviate(Deviation::skipped_frames, column, size,
+                    fmt::format("frame {} follows frame {}", n, previous_index + index_base));
+        return index;
+    }
+
+    // A whole number of 1 to 15 digits at `p`, optionally after '-', ending at a space or at
+    // `end`; moves `p` past it. False for anything else.
+    static bool plain_integer(const char*& p, const char* end, std::int64_t& value,
+                              bool& negative) {
+        negative = p < end && *p == '-';
+        if (negative) ++p;
+        const char* const digits = p;
+        value = 0;
+        while (p < end && static_cast<unsigned>(*p - '0') < 10u) {
+            value = value * 10 + (*p - '0');
+            ++p;
+        }
+        const auto count = p - digits;
+        return count >= 1 && count <= 15 && (p == end || *p == ' ');
+    }
+
+    // The usual data line of a mask without FAP 1 and 2: the frame number and one whole
+    // number per masked FAP, separated by single spaces, read without tokenizing. False, with
+    // nothing read, for any other line: the general path then reads (or rejects) it.
+    bool read_plain_data(Frame& frame) {
+        if (skip != 0 || frame.mask.test(kVisemeFap) || frame.mask.test(kExpressionFap))
+            return false;
+        const char* p = line.data();
+        const char* const end = p + line.size();
+        std::int64_t number = 0;
+        bool negative = false;
+        if (!plain_integer(p, end, number, negative) || negative) return false;
+        const auto number_size = static_cast<std::size_t>(p - line.data());
+        std::array<double, kFapCount> values{};
+        const std::size_t expected = frame.mask.count();
+        std::size_t count = 0;
+        while (p < end) {
+            ++p; // the space
+            std::int64_t v = 0;
+            if (count == expected || !plain_integer(p, end, v, negative)) return false;
+            const auto magnitude = static_cast<double>(v); // exact: at most 15 digits
+            if (magnitude > kMaxValue) return false;
+            values[count++] = negative ? -magnitude : magnitude; // "-0" is -0.0, as from_chars
+        }
+        if (count != expected) return false;
+        const std::int64_t index = frame_index(number, 1, number_size);
+        std::size_t k = 0;
+        for (int fap = 3; fap <= kFapCount; ++fap)
+            if (frame.mask.test(fap)) frame.set_value(fap, values[k++]);
+        frame.index = index;
+        previous_index = index;
+        previous_line = line_number;
+        return true;
+    }
+
     void read_data(Frame& frame, std::size_t mask_line) {
+        if (read_plain_data(frame)) return;
         const std::vector<Token>& t = tokenize();
         const Token& number = t.front(); // a content line has at least one token
         auto n = parse_integer(number.text);
@@ -527,30 +609,7 @@ struct Reader::Impl {
             fail(number.column, number.text.size(), "frame-number",
                  fmt::format("expected a frame number (a whole number from 0), found {}",
                              quoted(number.text)));
-        if (previous_index < 0 && *n == 1) {
-            index_base = 1;
-            deviate(Deviation::numbered_from_1, number.column, number.text.size());
-        }
-        std::int64_t index = *n - index_base;
-        if (index <= previous_index)
-            fail(number.column, number.text.size(), "frame-order",
-                 fmt::format("expected a frame number after {} (line {}), found {}",
-                             previous_index + index_base, previous_line, *n));
-        if (header.frame_count == 0)
-            fail(number.column, number.text.size(), "frame-beyond-count",
-                 fmt::format("expected no frame, as the header (line {}) announces 0 frames, "
-                             "found frame {}",
-                             header_line, *n));
-        if (index >= header.frame_count)
-            fail(number.column, number.text.size(), "frame-beyond-count",
-                 fmt::format(
-                     "expected at most frame {}, as the header (line {}) announces {}, "
-                     "found frame {}",
-                     header.frame_count - 1 + index_base, header_line,
-                     plural(static_cast<std::size_t>(header.frame_count), "frame", "frames"), *n));
-        if (index > previous_index + 1)
-            deviate(Deviation::skipped_frames, number.column, number.text.size(),
-                    fmt::format("frame {} follows frame {}", *n, previous_index + index_base));
+        const std::int64_t index = frame_index(*n, number.column, number.text.size());
 
         const std::size_t values = t.size() - 1;
         const std::size_t expected = value_token_count(frame.mask);

@@ -30,8 +30,13 @@ if [[ ! -x /usr/bin/time ]]; then
 fi
 here=$(cd "$(dirname "$0")" && pwd)
 examples=$here/../../examples
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
+# With BENCH_WORK set (tests/bench/benchmarks.sh), the inputs and outputs are kept there.
+if [[ -n ${BENCH_WORK:-} ]]; then
+    work=$BENCH_WORK
+else
+    work=$(mktemp -d)
+    trap 'rm -rf "$work"' EXIT
+fi
 
 # Writes $work/hN.pw and $work/hN.txt: the example repeated for N hours.
 generate() {

@@ -1,7 +1,11 @@
 // The reader: every dialect real players write, and errors that name the place.
 #include "support.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
 #include <gtest/gtest.h>
+#include <random>
 #include <set>
 #include <sstream>
 
@@ -433,6 +437,79 @@ TEST(ReaderLimits, EndlessLineStopsAtTheLimit) {
         EXPECT_EQ(e.diagnostic().where.line, 2u);
     }
     EXPECT_LT(buf.served, kMaxLineLength + 3 * 4096);
+}
+
+// Data lines spelled every way a writer might: whole numbers with and without '-', '+' or
+// leading zeros, -0, decimals, exponents, the largest accepted magnitude and one past it, 15-
+// and 16-digit numbers; single, double and tab separators, trailing blanks. What the reader
+// makes of each is checked against strtod of the token and the spelling rules of
+// docs/fap-format.md, whichever way the reader takes through it.
+TEST(ReaderSpellings, ValuesAndDeviationsFollowTheTokens) {
+    const std::vector<std::string> spellings = {"0",
+                                                "7",
+                                                "-7",
+                                                "+7",
+                                                "007",
+                                                "-0",
+                                                "12.5",
+                                                "-0.25",
+                                                "1e3",
+                                                "2147483647",
+                                                "-2147483647",
+                                                "2147483648",
+                                                "-2147483648",
+                                                "123456789012345",
+                                                "1234567890123456",
+                                                "0000000000000001",
+                                                "-00"};
+    const std::vector<std::string> separators = {" ", "  ", "\t"};
+    std::mt19937 rng(7);
+    Mask mask;
+    for (int fap : {3, 4, 48, 60})
+        mask.set(fap);
+    for (int trial = 0; trial < 3000; ++trial) {
+        std::vector<std::string> tokens;
+        for (int i = 0; i < 4; ++i)
+            tokens.push_back(spellings[rng() % spellings.size()]);
+        std::string data = "0";
+        bool irregular = false, tab = false, decimal = false, out_of_range = false;
+        for (const std::string& t : tokens) {
+            const std::string& sep = rng() % 6 == 0 ? separators[1 + rng() % 2] : separators[0];
+            irregular |= sep == "  ";
+            tab |= sep == "\t";
+            data += sep + t;
+            const std::string digits = t[0] == '-' || t[0] == '+' ? t.substr(1) : t;
+            decimal |= digits.find_first_not_of("0123456789") != std::string::npos;
+            out_of_range |= std::abs(std::strtod(t.c_str(), nullptr)) > kMaxValue;
+        }
+        if (rng() % 8 == 0) {
+            data += " ";
+            irregular = true;
+        }
+        const std::string text = "2.1 s 25 1\n" + test::mask_line(mask) + "\n" + data + "\n";
+        SCOPED_TRACE(data);
+        if (out_of_range) {
+            const Diagnostic d = test::read_error(text);
+            EXPECT_EQ(d.code, "value-range");
+            EXPECT_EQ(d.where.line, 3u);
+            continue;
+        }
+        const auto r = test::read_text(text);
+        ASSERT_EQ(r.frames.size(), 1u);
+        int k = 0;
+        for (int fap : {3, 4, 48, 60}) {
+            const double want = std::strtod(tokens[static_cast<std::size_t>(k++)].c_str(), nullptr);
+            EXPECT_EQ(r.frames[0].value(fap), want) << "FAP " << fap;
+            EXPECT_EQ(std::signbit(r.frames[0].value(fap)), std::signbit(want)) << "FAP " << fap;
+        }
+        const auto codes = test::codes(r.diagnostics);
+        const auto has = [&](std::string_view code) {
+            return std::find(codes.begin(), codes.end(), code) != codes.end();
+        };
+        EXPECT_EQ(has("irregular-spacing"), irregular);
+        EXPECT_EQ(has("tab-separator"), tab);
+        EXPECT_EQ(has("decimal-value"), decimal);
+    }
 }
 
 } // namespace
