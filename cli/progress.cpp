@@ -25,40 +25,6 @@ constexpr std::string_view kReset = "\x1b[0m";
 constexpr std::string_view kEraseToEnd = "\x1b[K";
 constexpr double kBytesPerMegabyte = 1e6;
 
-// East Asian wide and fullwidth blocks: two columns each.
-bool is_wide(char32_t c) {
-    constexpr std::array<std::pair<char32_t, char32_t>, 14> kWide{{
-        {0x1100, 0x115F},
-        {0x2E80, 0x303E},
-        {0x3041, 0x33FF},
-        {0x3400, 0x4DBF},
-        {0x4E00, 0x9FFF},
-        {0xA000, 0xA4CF},
-        {0xAC00, 0xD7A3},
-        {0xF900, 0xFAFF},
-        {0xFE30, 0xFE4F},
-        {0xFF00, 0xFF60},
-        {0xFFE0, 0xFFE6},
-        {0x1F300, 0x1F64F},
-        {0x1F900, 0x1F9FF},
-        {0x20000, 0x3FFFD},
-    }};
-    return std::any_of(kWide.begin(), kWide.end(),
-                       [c](auto range) { return c >= range.first && c <= range.second; });
-}
-
-bool is_combining(char32_t c) {
-    return (c >= 0x0300 && c <= 0x036F) || (c >= 0x20D0 && c <= 0x20FF) ||
-           (c >= 0xFE20 && c <= 0xFE2F);
-}
-
-std::size_t code_point_width(std::string_view piece) {
-    const utf8::Sequence s = utf8::decode_first(piece);
-    if (s.fault != utf8::Fault::none) return 1;
-    if (is_combining(s.code_point)) return 0;
-    return is_wide(s.code_point) ? 2 : 1;
-}
-
 // The label as it can be shown: control characters and bytes that are not UTF-8 become '?', so
 // a file name cannot move the cursor or colour the terminal.
 std::string printable(std::string_view text) {
@@ -77,8 +43,8 @@ std::string shortened(std::string_view text, std::size_t columns) {
     if (columns < kEllipsis.size()) return std::string(kEllipsis.substr(0, columns));
     const std::vector<std::string_view> pieces = utf8::split(text);
     std::size_t used = kEllipsis.size(), first = pieces.size();
-    while (first > 0 && used + code_point_width(pieces[first - 1]) <= columns)
-        used += code_point_width(pieces[--first]);
+    while (first > 0 && used + utf8::column_width(pieces[first - 1]) <= columns)
+        used += utf8::column_width(pieces[--first]);
     std::string out(kEllipsis);
     for (std::size_t i = first; i < pieces.size(); ++i)
         out += pieces[i];
@@ -111,13 +77,6 @@ struct Field {
 
 } // namespace
 
-std::size_t display_width(std::string_view text) {
-    std::size_t columns = 0;
-    for (std::string_view piece : utf8::split(text))
-        columns += code_point_width(piece);
-    return columns;
-}
-
 bool colour_allowed(const char* no_color) {
     return no_color == nullptr || *no_color == '\0';
 }
@@ -146,7 +105,7 @@ std::string format_progress_line(const ProgressFigures& f, std::size_t width, bo
     constexpr std::size_t kGap = 2, kShortestLabel = 8;
     const std::size_t columns = width > 0 ? width - 1 : 0;
     const std::string label = printable(f.label);
-    const std::size_t label_width = display_width(label);
+    const std::size_t label_width = utf8::display_width(label);
     auto figures_width = [&] {
         std::size_t w = 0;
         for (const Field& field : fields)

@@ -32,9 +32,6 @@ struct ProgressFigures {
 // and the percent coloured (SGR escapes, which take no columns).
 std::string format_progress_line(const ProgressFigures& figures, std::size_t width, bool colour);
 
-// Columns a text takes on a terminal: one per code point, two for East Asian wide characters.
-std::size_t display_width(std::string_view text);
-
 // Whether colour is allowed by the NO_COLOR convention: set and non-empty disables it.
 bool colour_allowed(const char* no_color);
 

@@ -1,5 +1,8 @@
 #include "fapgen/fap/diagnostic.hpp"
 
+#include "fapgen/fap/utf8.hpp"
+
+#include <algorithm>
 #include <utility>
 
 namespace fapgen {
@@ -18,14 +21,25 @@ std::string_view severity_name(Severity severity) {
 
 namespace {
 
-// Keeps a caret line aligned with its source line: tabs stay tabs, everything else is a space.
+// Keeps a caret line aligned with its source line as a terminal shows it: tabs stay tabs, a
+// character takes its columns (two for a Chinese character), and the carets span the columns
+// of the `span` bytes from `column` (a byte column, 1-based).
 std::string caret_line(std::string_view source, std::size_t column, std::size_t span) {
     std::string out;
-    for (std::size_t i = 0; i + 1 < column && i < source.size(); ++i)
-        out += source[i] == '\t' ? '\t' : ' ';
+    const std::size_t before = std::min(column - 1, source.size());
+    for (std::string_view piece : fap::utf8::split(source.substr(0, before)))
+        out.append(piece == "\t" ? 1 : fap::utf8::column_width(piece), piece == "\t" ? '\t' : ' ');
     if (column > source.size() + 1) out.append(column - 1 - source.size(), ' ');
+    std::size_t width = 1;
+    if (column <= source.size()) {
+        const std::string_view spanned = source.substr(column - 1, std::max<std::size_t>(span, 1));
+        width = std::max<std::size_t>(fap::utf8::display_width(spanned), 1);
+        if (span > spanned.size()) width += span - spanned.size(); // past the line's end
+    } else {
+        width = std::max<std::size_t>(span, 1);
+    }
     out += '^';
-    if (span > 1) out.append(span - 1, '~');
+    out.append(width - 1, '~');
     return out;
 }
 
@@ -53,7 +67,16 @@ std::string render(const Diagnostic& d) {
         std::size_t column = d.where.column;
         std::size_t first = column > kShown / 2 ? column - kShown / 2 : 0;
         if (first > line.size()) first = line.size();
-        line = line.substr(first, kShown);
+        // Cut between characters, never inside a UTF-8 sequence.
+        const auto continuation = [&](std::size_t i) {
+            return i < line.size() && (static_cast<unsigned char>(line[i]) & 0xC0) == 0x80;
+        };
+        while (first > 0 && continuation(first))
+            --first;
+        std::size_t last = std::min(line.size(), first + kShown);
+        while (last > first && continuation(last))
+            --last;
+        line = line.substr(first, last - first);
         column -= first;
         out += "\n    " + printable(line);
         out += "\n    " + caret_line(line, column, d.span);

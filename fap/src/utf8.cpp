@@ -4,6 +4,7 @@
 #include "fapgen/fap/utf8.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cstdint>
 #include <utf8.h>
 
@@ -25,6 +26,33 @@ std::size_t announced_length(unsigned char lead) {
 
 bool is_scalar_value(char32_t c) {
     return c <= 0x10FFFF && !(c >= 0xD800 && c <= 0xDFFF);
+}
+
+// East Asian wide and fullwidth blocks: two columns each.
+bool is_wide(char32_t c) {
+    constexpr std::array<std::pair<char32_t, char32_t>, 14> kWide{{
+        {0x1100, 0x115F},
+        {0x2E80, 0x303E},
+        {0x3041, 0x33FF},
+        {0x3400, 0x4DBF},
+        {0x4E00, 0x9FFF},
+        {0xA000, 0xA4CF},
+        {0xAC00, 0xD7A3},
+        {0xF900, 0xFAFF},
+        {0xFE30, 0xFE4F},
+        {0xFF00, 0xFF60},
+        {0xFFE0, 0xFFE6},
+        {0x1F300, 0x1F64F},
+        {0x1F900, 0x1F9FF},
+        {0x20000, 0x3FFFD},
+    }};
+    return std::any_of(kWide.begin(), kWide.end(),
+                       [c](auto range) { return c >= range.first && c <= range.second; });
+}
+
+bool is_combining(char32_t c) {
+    return (c >= 0x0300 && c <= 0x036F) || (c >= 0x20D0 && c <= 0x20FF) ||
+           (c >= 0xFE20 && c <= 0xFE2F);
 }
 
 } // namespace
@@ -124,6 +152,20 @@ std::string from_utf16(std::string_view bytes, ByteOrder order) {
         if (high || low) units[i] = static_cast<char16_t>(kReplacementCharacter);
     }
     return ::utf8::utf16to8(units);
+}
+
+std::size_t column_width(std::string_view piece) {
+    const Sequence s = decode_first(piece);
+    if (s.fault != Fault::none) return 1;
+    if (is_combining(s.code_point)) return 0;
+    return is_wide(s.code_point) ? 2 : 1;
+}
+
+std::size_t display_width(std::string_view text) {
+    std::size_t columns = 0;
+    for (std::string_view piece : split(text))
+        columns += column_width(piece);
+    return columns;
 }
 
 } // namespace fapgen::fap::utf8

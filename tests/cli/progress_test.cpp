@@ -1,5 +1,6 @@
 // The progress line of the commands: its text for given figures, widths and colour, and when
 // it is drawn, redrawn and erased, on a fake terminal with a fake clock.
+#include "fapgen/fap/utf8.hpp"
 #include "progress.hpp"
 
 #include <chrono>
@@ -99,7 +100,7 @@ TEST(ProgressLine, NeverWiderThanTheTerminal) {
 }
 
 TEST(ProgressLine, WideCharactersTakeTwoColumns) {
-    EXPECT_EQ(display_width("\xe7\xb6\xad\xe5\xa4\x9a\xe5\x88\xa9\xe4\xba\x9e.fap"),
+    EXPECT_EQ(fap::utf8::display_width("\xe7\xb6\xad\xe5\xa4\x9a\xe5\x88\xa9\xe4\xba\x9e.fap"),
               12u); // 維多利亞
     ProgressFigures f = frames_at_half();
     // 維多利亞山頂站.fap: 18 columns, which do not fit beside 50 of figures in 69; 17 do, as

@@ -1,4 +1,5 @@
 // The reader: every dialect real players write, and errors that name the place.
+#include "fapgen/fap/utf8.hpp"
 #include "support.hpp"
 
 #include <algorithm>
@@ -348,6 +349,40 @@ TEST(ReaderErrors, CaretKeepsTabsAligned) {
     const Diagnostic d = read_error(text, "t.fap");
     EXPECT_EQ(render(d), "t.fap:3:7: error: expected a number for FAP 48 (head_pitch), found "
                          "'abc'\n    0\t120\tabc\n     \t   \t^~~");
+}
+
+TEST(ReaderErrors, CaretCountsTheColumnsOfWideCharacters) {
+    // "最受歡迎 1 1 zeoi3": four characters of two columns each, then the syllable at byte 18.
+    Diagnostic d;
+    d.where = {"x.pw", 1, 18};
+    d.source_line = "最受歡迎 1 1 zeoi3";
+    d.span = 5;
+    d.message = "m";
+    EXPECT_EQ(render(d),
+              "x.pw:1:18: error: m\n    最受歡迎 1 1 zeoi3\n" + std::string(4 + 13, ' ') + "^~~~~");
+    // A caret under a wide character spans its two columns.
+    d.where.column = 4;
+    d.span = 3;
+    EXPECT_EQ(render(d), "x.pw:1:4: error: m\n    最受歡迎 1 1 zeoi3\n      ^~");
+}
+
+TEST(ReaderErrors, LongLinesAreCutBetweenCharacters) {
+    // 400 three-byte characters: the excerpt around the caret starts and ends on character
+    // boundaries, whatever the byte offsets the cut would fall on.
+    std::string line;
+    for (int i = 0; i < 400; ++i)
+        line += "最";
+    for (std::size_t column : {301u, 302u, 303u, 600u, 1199u}) {
+        Diagnostic d;
+        d.where = {"x.pw", 1, column};
+        d.source_line = line;
+        d.message = "m";
+        const std::string shown = render(d);
+        const std::string excerpt = shown.substr(shown.find("\n    ") + 5);
+        const std::string first_line = excerpt.substr(0, excerpt.find('\n'));
+        EXPECT_TRUE(utf8::is_valid(first_line)) << "column " << column;
+        EXPECT_FALSE(first_line.empty());
+    }
 }
 
 TEST(ReaderErrors, MessagesSayWhatWasExpectedAndFound) {

@@ -141,5 +141,27 @@ TEST(CheckWrittenSyllables, UnpairedSyllablesAreNotJudged) {
     EXPECT_TRUE(check_written_syllables(word_with("山頂", {"saan1"}), Language::yue).empty());
 }
 
+TEST(CheckWrittenSyllables, AWordOfMismatchesGetsFiveWarningsAndACount) {
+    // 3,000 characters whose every syllable is wrong: five warnings at the first five
+    // syllables, then one note counting the rest, not 3,000 copies of a 24 kB line.
+    std::string text;
+    std::vector<std::string> syllables;
+    for (int i = 0; i < 3000; ++i) {
+        text += "最";
+        syllables.push_back("baa1");
+    }
+    const ProsodicWord word = word_with(text, syllables);
+    const std::vector<Diagnostic> w = check_written_syllables(word, Language::yue);
+    ASSERT_EQ(w.size(), 6u);
+    for (std::size_t i = 0; i < 5; ++i) {
+        EXPECT_EQ(w[i].severity, Severity::warning);
+        EXPECT_EQ(w[i].where.column, word.syllables[i].column);
+    }
+    EXPECT_EQ(w[5].severity, Severity::note);
+    EXPECT_EQ(w[5].code, "reading-mismatch");
+    EXPECT_TRUE(w[5].source_line.empty());
+    EXPECT_NE(w[5].message.find("2995 more syllables"), std::string::npos) << w[5].message;
+}
+
 } // namespace
 } // namespace fapgen::synth

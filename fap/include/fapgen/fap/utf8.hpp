@@ -63,4 +63,11 @@ enum class ByteOrder { little_endian, big_endian };
 // surrogate written as U+FFFD, an odd last byte dropped.
 std::string from_utf16(std::string_view bytes, ByteOrder order);
 
+// Columns a code point (the first sequence of `piece`) takes on a terminal: 2 for East Asian
+// wide and fullwidth characters, 0 for combining marks, 1 for everything else, a byte that
+// starts no well-formed sequence included.
+std::size_t column_width(std::string_view piece);
+// Columns a text takes on a terminal: the sum of its code points' widths.
+std::size_t display_width(std::string_view text);
+
 } // namespace fapgen::fap::utf8

@@ -230,6 +230,10 @@ std::vector<Diagnostic> check_written_syllables(const ProsodicWord& word, Langua
         return warnings; // the text is not ours to judge here; its reader reports bad bytes
     }
     if (sounded.size() != word.syllables.size()) return warnings;
+    // A PW whose every syllable mismatches (a shifted or pasted line) gets a few warnings and
+    // one count, not one warning (each holding the whole line) per syllable.
+    constexpr std::size_t kMaxWarnings = 5;
+    std::size_t more = 0;
     for (std::size_t i = 0; i < sounded.size(); ++i) {
         if (read_from_text(word, word.syllables[i])) continue; // nothing written to check
         ReadingList list = readings(sounded[i].code_point, language);
@@ -240,6 +244,10 @@ std::vector<Diagnostic> check_written_syllables(const ProsodicWord& word, Langua
         for (std::size_t k = 0; k < list.size() && !allowed; ++k)
             allowed = normalized_syllable(list[k]) == mine;
         if (allowed) continue;
+        if (warnings.size() == kMaxWarnings) {
+            ++more;
+            continue;
+        }
         std::string listed;
         for (std::size_t k = 0; k < list.size(); ++k)
             listed += fmt::format("{}'{}'", k == 0 ? "" : " or ", list[k]);
@@ -254,6 +262,16 @@ std::vector<Diagnostic> check_written_syllables(const ProsodicWord& word, Langua
             "{}",
             written.text, word.text.substr(sounded[i].column - start.column, sounded[i].length),
             code_point_name(sounded[i].code_point), listed);
+        warnings.push_back(std::move(d));
+    }
+    if (more > 0) {
+        Diagnostic d;
+        d.severity = Severity::note;
+        d.where = {word.where.file, word.where.line, 0};
+        d.code = "reading-mismatch";
+        d.message = fmt::format("{} more {} of this PW {} not a Unihan reading of {} character",
+                                more, more == 1 ? "syllable" : "syllables",
+                                more == 1 ? "is" : "are", more == 1 ? "its" : "their");
         warnings.push_back(std::move(d));
     }
     return warnings;
