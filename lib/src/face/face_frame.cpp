@@ -76,6 +76,13 @@ double KnotCurve::at_frame(std::int64_t frame) {
     return half_cosine_arc(a, knots_[cursor_ + 1], frame, fps);
 }
 
+void KnotCurve::drop_behind() {
+    // In blocks, so that dropping costs nothing per frame.
+    if (cursor_ < 4096) return;
+    knots_.erase(knots_.begin(), knots_.begin() + static_cast<std::ptrdiff_t>(cursor_));
+    cursor_ = 0;
+}
+
 double half_cosine_arc(const Knot& a, const Knot& b, std::int64_t frame, std::int64_t fps) {
     if (b.time <= a.time) return b.value;
     const std::int64_t now = frame * kTicksPerSecond;

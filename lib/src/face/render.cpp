@@ -32,20 +32,53 @@ void check_channels(
 
 } // namespace
 
-Face::Face(const Utterance& utterance, const ModelSettings& settings,
+Face::Face(Streamed, const Utterance& start, const ModelSettings& settings,
            const SynthesisOptions& options, const DiagnosticSink& warnings)
-    : clock_{options.fps}, frame_count_(clock_.frames_to_show(utterance.end)) {
+    : clock_{options.fps}, streamed_(true) {
     std::vector<LayerChoice> chosen = options.layers;
     std::stable_sort(chosen.begin(), chosen.end(), [](const LayerChoice& a, const LayerChoice& b) {
         return a.layer->order < b.layer->order;
     });
     for (const LayerChoice& choice : chosen) {
         if (choice.mode == "none") continue;
-        LayerContext context{utterance,    settings, clock_,        frame_count_,
-                             options.seed, warnings, options.strict};
+        LayerContext context{start, settings, clock_, 0, options.seed, warnings, options.strict};
         tracks_.emplace_back(choice.layer, choice.layer->build(context, choice.mode));
     }
     check_channels(tracks_);
+}
+
+Face Face::streamed(const Utterance& start, const ModelSettings& settings,
+                    const SynthesisOptions& options, const DiagnosticSink& warnings) {
+    return Face(Streamed{}, start, settings, options, warnings);
+}
+
+Face::Face(const Utterance& utterance, const ModelSettings& settings,
+           const SynthesisOptions& options, const DiagnosticSink& warnings)
+    : Face(Streamed{}, utterance, settings, options, warnings) {
+    streamed_ = false; // the whole utterance stays readable through the tracks
+    std::span<const Timed<Phone>> phones = utterance.phones.items();
+    std::size_t syllable = 0;
+    for (const TimedWord& w : utterance.words) {
+        syllable += w.syllables.size();
+        std::size_t n = 0;
+        while (n < phones.size() && phones[n].value.syllable < syllable)
+            ++n;
+        push(w, phones.first(n));
+        phones = phones.subspan(n);
+    }
+    finish(utterance.end);
+}
+
+void Face::push(const TimedWord& word, std::span<const Timed<Phone>> phones) {
+    for (auto& [layer, track] : tracks_)
+        track->extend(word, phones);
+}
+
+void Face::finish(Ticks end) {
+    for (auto& [layer, track] : tracks_)
+        track->finish(end);
+    frame_count_ = clock_.frames_to_show(end);
+    finished_ = true;
 }
 
 const LayerTrack* Face::track(std::string_view layer_key) const {
@@ -64,15 +97,29 @@ ChannelSet Face::channels() const {
 }
 
 void Face::render(const FrameSink& sink) {
+    render_ready(sink);
+}
+
+std::int64_t Face::render_ready(const FrameSink& sink) {
+    std::int64_t ready = finished_ ? frame_count_ : LayerTrack::kAllFrames;
+    for (auto& [layer, track] : tracks_)
+        ready = std::min(ready, track->ready_frames());
+    // Before the end, a face whose layers need no PW cannot tell how far to go.
+    if (ready <= next_frame_ || ready == LayerTrack::kAllFrames) return next_frame_;
     FaceFrame face;
     fap::Frame frame;
-    for (std::int64_t k = 0; k < frame_count_; ++k) {
+    for (std::int64_t k = next_frame_; k < ready; ++k) {
         face.clear();
         for (auto& [layer, track] : tracks_)
             track->contribute(k, face);
         face.to_frame(k, frame);
         sink(frame);
     }
+    next_frame_ = ready;
+    if (streamed_)
+        for (auto& [layer, track] : tracks_)
+            track->release(next_frame_);
+    return next_frame_;
 }
 
 } // namespace fapgen::synth

@@ -14,9 +14,11 @@
 
 #include "fapgen/fap/stream.hpp"
 #include "fapgen/synth/time.hpp"
+#include "fapgen/synth/utterance.hpp"
 
 #include <array>
 #include <bitset>
+#include <climits>
 #include <cstdint>
 #include <optional>
 #include <span>
@@ -77,14 +79,34 @@ struct ChannelSet {
     }
 };
 
-// A layer's output over the whole utterance: asked for frames 0, 1, 2, ... in order.
+// A layer's output as the utterance arrives. The track is built before the first PW, takes
+// the PWs one at a time (extend) and then the end of the speech (finish), and says up to which
+// frame its values are final (ready_frames). The renderer asks for frames 0, 1, 2, ... in
+// order, never at or past the smallest ready frame of all tracks, and tells each track which
+// frames are behind (release), so that it may drop what only they need: a track keeps the
+// window it needs, not the utterance. A track that needs nothing of the PWs (or was built
+// from the whole utterance) may ignore extend and finish and be ready throughout.
 class LayerTrack {
 public:
+    // ready_frames() of a track whose every frame is final.
+    static constexpr std::int64_t kAllFrames = INT64_MAX;
     virtual ~LayerTrack() = default;
     // The channels this track may write.
     virtual const ChannelSet& channels() const = 0;
+    // The utterance's next PW, and the phones of its syllables in time order. Throws
+    // fapgen::Error on input the layer cannot use.
+    virtual void extend(const TimedWord& word, std::span<const Timed<Phone>> phones) {
+        (void)word;
+        (void)phones;
+    }
+    // No more PWs; the speech ends at `end` (the last segment of the timing, silences included).
+    virtual void finish(Ticks end) { (void)end; }
+    // Frames 0..ready_frames()-1 are final: no later PW can change them.
+    virtual std::int64_t ready_frames() const { return kAllFrames; }
     // Adds this layer's contribution at `frame` to `face`.
     virtual void contribute(std::int64_t frame, FaceFrame& face) = 0;
+    // Frames before `frame` will not be asked for again.
+    virtual void release(std::int64_t frame) { (void)frame; }
 };
 
 // A curve of knots joined by half-cosine arcs (each arc eases out of one knot into the next),
@@ -105,6 +127,11 @@ class KnotCurve {
 public:
     KnotCurve(FrameClock clock, std::vector<Knot> knots);
     double at_frame(std::int64_t frame);
+    // Appends a knot at or after the last one. Frames before the last knot's time are final:
+    // no knot appended later changes them.
+    void push_back(const Knot& knot) { knots_.push_back(knot); }
+    // Drops the knots that no frame from the last one asked for on needs.
+    void drop_behind();
     std::span<const Knot> knots() const { return knots_; }
 
 private:

@@ -1,7 +1,8 @@
-// The head layer: nods planned and blended over the whole utterance, on head_pitch (FAP 48).
+// The head layer: nods planned and blended PW by PW, on head_pitch (FAP 48).
 #include "fapgen/synth/head/head.hpp"
 #include "settings/setting_rows.hpp"
 
+#include <algorithm>
 #include <vector>
 
 namespace fapgen::synth {
@@ -21,33 +22,54 @@ std::unique_ptr<LayerTrack> build_head(const LayerContext& context, std::string_
     return std::make_unique<HeadTrack>(context, *find_head_mode(mode));
 }
 
-// Plans and blends every PW's nod; returns the track's knots and fills `placed`.
-std::vector<Knot> head_knots(const LayerContext& c, HeadMode mode, std::vector<Nod>& placed) {
-    std::vector<Knot> knots;
-    TrackBlender blender(
-        c.settings, c.clock, [&](const Knot& k) { knots.push_back(k); }, c.warnings);
-    NodPlanner planner(c.settings, mode, c.utterance.language, c.clock, c.seed, c.warnings);
-    for (const TimedWord& word : c.utterance.words) {
-        blender.push(planner.plan(word));
-        for (Nod& n : blender.take_placed())
-            placed.push_back(n);
-    }
-    blender.finish();
-    for (Nod& n : blender.take_placed())
-        placed.push_back(n);
-    return knots;
-}
-
 } // namespace
 
 HeadTrack::HeadTrack(const LayerContext& context, HeadMode mode)
-    : curve_(context.clock, head_knots(context, mode, nods_)),
-      gain_(context.settings.gain_au_per_face_height) {
+    : clock_(context.clock), planner_(context.settings, mode, context.utterance.language,
+                                      context.clock, context.seed, context.warnings),
+      blender_(
+          context.settings, context.clock, [this](const Knot& k) { curve_.push_back(k); },
+          context.warnings),
+      curve_(context.clock, {}), gain_(context.settings.gain_au_per_face_height) {
     channels_.owned.set(fap::kHeadPitchFap);
+}
+
+void HeadTrack::take_placed() {
+    for (Nod& n : blender_.take_placed())
+        nods_.push_back(n);
+}
+
+void HeadTrack::extend(const TimedWord& word, std::span<const Timed<Phone>>) {
+    // The nods draw their numbers in PW order, as the PWs come.
+    blender_.push(planner_.plan(word));
+    take_placed();
+}
+
+void HeadTrack::finish(Ticks) {
+    blender_.finish();
+    take_placed();
+    finished_ = true;
+}
+
+std::int64_t HeadTrack::ready_frames() const {
+    if (finished_) return kAllFrames;
+    if (curve_.knots().empty()) return 0;
+    // A frame before the last knot samples knots that are all known; a knot still to come
+    // starts at or after the last one.
+    return clock_.first_at_or_after(curve_.knots().back().time);
 }
 
 void HeadTrack::contribute(std::int64_t frame, FaceFrame& face) {
     face.add(fap::kHeadPitchFap, curve_.at_frame(frame) * gain_);
+}
+
+void HeadTrack::release(std::int64_t frame) {
+    curve_.drop_behind();
+    if (nods_.size() < 1024) return;
+    const Ticks now = clock_.time_of(frame);
+    auto behind =
+        std::find_if(nods_.begin(), nods_.end(), [&](const Nod& n) { return n.span.end >= now; });
+    nods_.erase(nods_.begin(), behind);
 }
 
 extern const LayerInfo head_layer{

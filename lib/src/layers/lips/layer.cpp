@@ -6,7 +6,9 @@
 #include "fapgen/synth/lips/phone_sets.hpp"
 #include "settings/setting_rows.hpp"
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 
 namespace fapgen::synth {
 namespace lips {
@@ -37,9 +39,9 @@ std::unique_ptr<LayerTrack> build_lips(const LayerContext& context, std::string_
 } // namespace
 
 LipsTrack::LipsTrack(const LayerContext& context, Mode mode)
-    : mode_(mode), phone_set_(choose_phone_set(context.utterance)),
-      shapes_(mouth_shapes(context.utterance, phone_set_, context.warnings, context.strict)),
-      track_(shapes_, context.settings.lips, context.clock) {
+    : mode_(mode), settings_(context.settings.lips), clock_(context.clock),
+      language_(context.utterance.language), origin_(context.utterance.phone_origin),
+      warnings_(context.warnings), strict_(context.strict) {
     if (mode_ != Mode::viseme) {
         for (int fap : kLipFaps)
             channels_.shared.set(static_cast<std::size_t>(fap));
@@ -49,6 +51,88 @@ LipsTrack::LipsTrack(const LayerContext& context, Mode mode)
         }
     }
     if (mode_ != Mode::fap) channels_.owned.set(fap::kVisemeFap);
+    // A frame hears the shapes within the dominance window of its time; a bilabial's closure
+    // reaches a frame and its growth before the phone and its hold after it; a pause's rules
+    // look at the shapes on either side. Frames this far from the edges of a window of shapes
+    // sample as over the whole utterance.
+    const std::int64_t frames = settings_.long_closure_frames + settings_.closure_frames +
+                                settings_.final_closure_hold_frames +
+                                settings_.closed_pause_min_frames + 4;
+    reach_ = settings_.window + (frames * kTicksPerSecond + clock_.fps - 1) / clock_.fps;
+    if (auto set = phone_set_of_origin(origin_, language_)) start_shaping(*set);
+}
+
+void LipsTrack::start_shaping(PhoneSet set) {
+    phone_set_ = set;
+    shaper_.emplace(set, warnings_, strict_);
+    for (const Timed<Phone>& p : waiting_)
+        add(p);
+    waiting_ = {};
+}
+
+void LipsTrack::add(const Timed<Phone>& phone) {
+    shaper_->add(phone, phones_added_++);
+}
+
+void LipsTrack::extend(const TimedWord&, std::span<const Timed<Phone>> phones) {
+    for (const Timed<Phone>& p : phones) {
+        if (shaper_)
+            add(p);
+        else
+            waiting_.push_back(p);
+    }
+}
+
+void LipsTrack::finish(Ticks end) {
+    if (!shaper_) start_shaping(choose_phone_set(origin_, language_, waiting_));
+    shaper_->finish(end);
+    finished_ = true;
+}
+
+std::int64_t LipsTrack::final_frames() const {
+    if (finished_) return kAllFrames;
+    if (!shaper_ || shaper_->final_count() == 0) return 0;
+    const Timed<MouthShape>& last = shaper_->shapes()[shaper_->final_count() - 1];
+    // Frames whose led time lies before the last final shape's start by the reach: a later
+    // shape, and this one's being last for now, change nothing there.
+    const Ticks bound = last.start() - reach_;
+    if (bound <= 0) return 0;
+    const double x =
+        static_cast<double>(bound) * clock_.fps / kTicksPerSecond - settings_.lead_frames;
+    return std::max<std::int64_t>(0, static_cast<std::int64_t>(std::floor(x)) - 1);
+}
+
+std::int64_t LipsTrack::ready_frames() const {
+    return final_frames();
+}
+
+void LipsTrack::build_window(std::int64_t frame) {
+    const std::vector<Timed<MouthShape>>& shapes = shaper_->shapes();
+    const std::size_t count = shaper_->final_count();
+    // The first shape that can matter at this frame or later, and two before it, so that the
+    // window's first shapes (which lack their neighbours) lie behind the frame by the reach.
+    const Ticks led = clock_.time_of(frame) +
+                      static_cast<Ticks>(settings_.lead_frames * kTicksPerSecond / clock_.fps);
+    std::size_t first = 0;
+    while (first < count && shapes[first].end() + reach_ + kTicksPerSecond / clock_.fps <= led)
+        ++first;
+    first = first >= 2 ? first - 2 : 0;
+    // (Shapes dropped before lie behind an earlier window's start, so two shapes before the
+    // first that matters are still here.)
+    std::vector<Timed<MouthShape>> window(shapes.begin() + static_cast<std::ptrdiff_t>(first),
+                                          shapes.begin() + static_cast<std::ptrdiff_t>(count));
+    track_.emplace(Timeline<MouthShape>(std::move(window)), settings_, clock_);
+    track_end_ = final_frames();
+    if (released_ && first > 0) shaper_->drop_front(first);
+}
+
+void LipsTrack::release(std::int64_t) {
+    released_ = true;
+}
+
+Timeline<MouthShape> LipsTrack::shapes() const {
+    if (!shaper_) return {};
+    return Timeline<MouthShape>(shaper_->shapes());
 }
 
 bool LipsTrack::viseme_frame(std::int64_t frame) const {
@@ -56,12 +140,13 @@ bool LipsTrack::viseme_frame(std::int64_t frame) const {
 }
 
 void LipsTrack::contribute(std::int64_t frame, FaceFrame& face) {
+    if (!track_ || frame >= track_end_) build_window(frame);
     if (viseme_frame(frame)) {
-        VisemeValue v = track_.viseme(frame);
+        VisemeValue v = track_->viseme(frame);
         face.set_viseme({viseme_number(v.select1), viseme_number(v.select2), v.blend, 0});
         return;
     }
-    track_.sample(frame, pose_);
+    track_->sample(frame, pose_);
     for (std::size_t i = 0; i < kLipFaps.size(); ++i)
         face.add(kLipFaps[i], pose_[i]);
 }

@@ -763,81 +763,109 @@ PhoneSet choose_phone_set(const PhoneOrigin& origin, Language language,
                       [](const Phone& p) -> const std::string& { return p.label; });
 }
 
-PhoneSet choose_phone_set(const Utterance& u) {
-    return choose_for(u.phone_origin, u.language, u.phones,
+PhoneSet choose_phone_set(const PhoneOrigin& origin, Language language,
+                          std::span<const Timed<Phone>> phones) {
+    return choose_for(origin, language, phones,
                       [](const Timed<Phone>& p) -> const std::string& { return p.value.label; });
+}
+
+PhoneSet choose_phone_set(const Utterance& u) {
+    return choose_phone_set(u.phone_origin, u.language,
+                            std::span<const Timed<Phone>>(u.phones.items()));
+}
+
+std::optional<PhoneSet> phone_set_of_origin(const PhoneOrigin& origin, Language language) {
+    if (origin.format == "polly" || origin.format == "azure" || !origin.from_timing())
+        return choose_for(origin, language, std::span<const Phone>(),
+                          [](const Phone& p) -> const std::string& { return p.label; });
+    return std::nullopt;
+}
+
+MouthShaper::MouthShaper(PhoneSet set, DiagnosticSink warnings, bool strict)
+    : set_(set), warnings_(std::move(warnings)), strict_(strict) {}
+
+void MouthShaper::push(Timed<MouthShape> shape, bool transparent) {
+    if (transparent) {
+        shape.value.phone_class = PhoneClass::glottal;
+        shapes_.push_back(shape);
+        ++pending_;
+        return;
+    }
+    // A transparent phone shows the next shape that is not transparent.
+    for (std::size_t k = shapes_.size() - pending_; k < shapes_.size(); ++k) {
+        shapes_[k].value.viseme = shape.value.viseme;
+        shapes_[k].value.amplitude = shape.value.amplitude;
+    }
+    pending_ = 0;
+    shapes_.push_back(shape);
+}
+
+void MouthShaper::pause(Ticks start, Ticks end) {
+    if (end <= start) return;
+    push({{start, end}, MouthShape{}}, false);
+}
+
+void MouthShaper::add(const Timed<Phone>& phone, std::size_t index) {
+    pause(t_, phone.start());
+    std::optional<PhoneMouth> mouth = phone_mouth(set_, phone.value.label);
+    if (!mouth) {
+        const PhoneSetInfo& info = phone_set_info(set_);
+        std::string message = fmt::format("expected a phone of the {} phone set ({}), found '{}'{}",
+                                          info.key, info.description, phone.value.label,
+                                          strict_ ? "" : "; it is shown as the neutral mouth");
+        std::size_t span = std::max<std::size_t>(1, phone.value.label.size());
+        if (strict_) throw error_at(phone.value.where, "", span, "unknown-phone", message);
+        if (warnings_)
+            warnings_({Severity::warning, phone.value.where, message, "", span, "unknown-phone"});
+        mouth = PhoneMouth{{{Viseme::sil, 1.0, 1.0}}, PhoneClass::tongue, false, false};
+    }
+    const Interval time{std::max(t_, phone.start()), phone.end()};
+    double cumulative = 0;
+    Ticks step_start = time.start;
+    for (std::size_t k = 0; k < mouth->steps.size(); ++k) {
+        const VisemeStep& step = mouth->steps[k];
+        cumulative += step.share;
+        Ticks step_end = k + 1 == mouth->steps.size()
+                             ? time.end
+                             : time.start + static_cast<Ticks>(std::llround(
+                                                cumulative * static_cast<double>(time.duration())));
+        step_end = std::clamp(step_end, step_start, time.end);
+        // A phone of no duration (espeak-ng's unreleased final stops) keeps one shape of none,
+        // so that its closure still shows.
+        const bool instant = time.duration() == 0 && k + 1 == mouth->steps.size();
+        if (step_end > step_start || instant) {
+            MouthShape shape;
+            shape.viseme = step.viseme;
+            shape.amplitude = step.amplitude;
+            shape.phone_class = k == 0 || mouth->phone_class == PhoneClass::pause
+                                    ? mouth->phone_class
+                                    : viseme_class(step.viseme);
+            shape.phone = index;
+            push({{step_start, step_end}, shape}, mouth->transparent);
+        }
+        step_start = step_end;
+    }
+    t_ = std::max(t_, time.end);
+}
+
+void MouthShaper::finish(Ticks end) {
+    pause(t_, end);
+    pending_ = 0; // a transparent phone with nothing after it keeps its own viseme
+}
+
+void MouthShaper::drop_front(std::size_t n) {
+    n = std::min(n, final_count());
+    shapes_.erase(shapes_.begin(), shapes_.begin() + static_cast<std::ptrdiff_t>(n));
+    dropped_ += n;
 }
 
 Timeline<MouthShape> mouth_shapes(const Utterance& u, PhoneSet set, const DiagnosticSink& warnings,
                                   bool strict) {
-    std::vector<Timed<MouthShape>> shapes;
-    std::vector<bool> transparent; // parallel to shapes
-    auto pause = [&](Ticks start, Ticks end) {
-        if (end <= start) return;
-        shapes.push_back({{start, end}, MouthShape{}});
-        transparent.push_back(false);
-    };
-    Ticks t = 0;
-    for (std::size_t index = 0; index < u.phones.size(); ++index) {
-        const Timed<Phone>& phone = u.phones[index];
-        pause(t, phone.start());
-        std::optional<PhoneMouth> mouth = phone_mouth(set, phone.value.label);
-        if (!mouth) {
-            const PhoneSetInfo& info = phone_set_info(set);
-            std::string message =
-                fmt::format("expected a phone of the {} phone set ({}), found '{}'{}", info.key,
-                            info.description, phone.value.label,
-                            strict ? "" : "; it is shown as the neutral mouth");
-            std::size_t span = std::max<std::size_t>(1, phone.value.label.size());
-            if (strict) throw error_at(phone.value.where, "", span, "unknown-phone", message);
-            if (warnings)
-                warnings(
-                    {Severity::warning, phone.value.where, message, "", span, "unknown-phone"});
-            mouth = PhoneMouth{{{Viseme::sil, 1.0, 1.0}}, PhoneClass::tongue, false, false};
-        }
-        const Interval time{std::max(t, phone.start()), phone.end()};
-        double cumulative = 0;
-        Ticks step_start = time.start;
-        for (std::size_t k = 0; k < mouth->steps.size(); ++k) {
-            const VisemeStep& step = mouth->steps[k];
-            cumulative += step.share;
-            Ticks step_end =
-                k + 1 == mouth->steps.size()
-                    ? time.end
-                    : time.start + static_cast<Ticks>(std::llround(
-                                       cumulative * static_cast<double>(time.duration())));
-            step_end = std::clamp(step_end, step_start, time.end);
-            // A phone of no duration (espeak-ng's unreleased final stops) keeps one shape of
-            // none, so that its closure still shows.
-            const bool instant = time.duration() == 0 && k + 1 == mouth->steps.size();
-            if (step_end > step_start || instant) {
-                MouthShape shape;
-                shape.viseme = step.viseme;
-                shape.amplitude = step.amplitude;
-                shape.phone_class = k == 0 || mouth->phone_class == PhoneClass::pause
-                                        ? mouth->phone_class
-                                        : viseme_class(step.viseme);
-                shape.phone = index;
-                shapes.push_back({{step_start, step_end}, shape});
-                transparent.push_back(mouth->transparent);
-            }
-            step_start = step_end;
-        }
-        t = std::max(t, time.end);
-    }
-    pause(t, u.end);
-    // A transparent phone shows the next shape that is not transparent (its own when none).
-    for (std::size_t k = shapes.size(); k-- > 0;) {
-        if (!transparent[k]) continue;
-        for (std::size_t n = k + 1; n < shapes.size(); ++n)
-            if (!transparent[n]) {
-                shapes[k].value.viseme = shapes[n].value.viseme;
-                shapes[k].value.amplitude = shapes[n].value.amplitude;
-                break;
-            }
-        shapes[k].value.phone_class = PhoneClass::glottal;
-    }
-    return Timeline<MouthShape>(std::move(shapes));
+    MouthShaper shaper(set, warnings, strict);
+    for (std::size_t index = 0; index < u.phones.size(); ++index)
+        shaper.add(u.phones[index], index);
+    shaper.finish(u.end);
+    return Timeline<MouthShape>(shaper.take());
 }
 
 } // namespace fapgen::synth::lips

@@ -146,22 +146,33 @@ private:
     std::vector<Nod> placed_;
 };
 
-// The head layer's track: the nods of every PW of the utterance, blended, on head_pitch.
+// The head layer's track: the nods of the PWs, planned and blended as they arrive, on
+// head_pitch. A PW's knots are final once the next PW is known (its junction).
 class HeadTrack final : public LayerTrack {
 public:
     HeadTrack(const LayerContext& context, HeadMode mode);
     const ChannelSet& channels() const override { return channels_; }
+    void extend(const TimedWord& word, std::span<const Timed<Phone>> phones) override;
+    void finish(Ticks end) override;
+    std::int64_t ready_frames() const override;
     void contribute(std::int64_t frame, FaceFrame& face) override;
-    // The nods as the blender finally placed them, in PW order.
+    void release(std::int64_t frame) override;
+    // The nods as the blender finally placed them, in PW order (after release(), those not
+    // yet behind).
     const std::vector<Nod>& nods() const { return nods_; }
     // The head track in face heights.
     std::span<const Knot> knots() const { return curve_.knots(); }
 
 private:
+    void take_placed();
     ChannelSet channels_;
+    FrameClock clock_;
+    NodPlanner planner_;
+    TrackBlender blender_;
     std::vector<Nod> nods_;
     KnotCurve curve_;
     double gain_ = 0;
+    bool finished_ = false;
 };
 
 } // namespace fapgen::synth

@@ -97,8 +97,13 @@ std::vector<std::string> phone_inventory(PhoneSet set);
 // flite and MaryTTS put ARPAbet first.
 PhoneSet choose_phone_set(const PhoneOrigin& origin, Language language,
                           std::span<const Phone> phones);
-// The same for an utterance's origin, language and phones.
+// The same for timed phones, and for an utterance's origin, language and phones.
+PhoneSet choose_phone_set(const PhoneOrigin& origin, Language language,
+                          std::span<const Timed<Phone>> phones);
 PhoneSet choose_phone_set(const Utterance& u);
+// The set the origin alone decides (polly, azure, romanisation), or nullopt when the labels
+// decide (then every phone of the utterance counts).
+std::optional<PhoneSet> phone_set_of_origin(const PhoneOrigin& origin, Language language);
 
 // The utterance's phones as mouth shapes tiling [0, u.end]: each phone's steps over their
 // shares of its interval, Viseme::sil pause shapes in the gaps, a transparent phone (h) with the
@@ -107,6 +112,36 @@ PhoneSet choose_phone_set(const Utterance& u);
 // show through); with `strict` it throws fapgen::Error there instead.
 Timeline<MouthShape> mouth_shapes(const Utterance& u, PhoneSet set, const DiagnosticSink& warnings,
                                   bool strict);
+
+// mouth_shapes() as the phones arrive: the same shapes, in the same order, with the same
+// warnings. A shape is final once a shape that is not transparent follows it (an h takes the
+// viseme of the next shape); finish() adds the closing pause and ends the transparent ones.
+class MouthShaper {
+public:
+    MouthShaper(PhoneSet set, DiagnosticSink warnings, bool strict);
+    // The next phone of the utterance, in time order; its shapes point at phone `index`.
+    void add(const Timed<Phone>& phone, std::size_t index);
+    // The speech ends at `end`.
+    void finish(Ticks end);
+    // The shapes made so far, of which the first final_count() are final; after drop_front(n)
+    // the first n are gone and shape i of the utterance is shapes()[i - dropped()].
+    const std::vector<Timed<MouthShape>>& shapes() const { return shapes_; }
+    std::size_t final_count() const { return shapes_.size() - pending_; }
+    std::size_t dropped() const { return dropped_; }
+    void drop_front(std::size_t n);
+    std::vector<Timed<MouthShape>> take() { return std::move(shapes_); }
+
+private:
+    void pause(Ticks start, Ticks end);
+    void push(Timed<MouthShape> shape, bool transparent);
+    PhoneSet set_;
+    DiagnosticSink warnings_;
+    bool strict_ = false;
+    Ticks t_ = 0;
+    std::vector<Timed<MouthShape>> shapes_;
+    std::size_t pending_ = 0; // transparent shapes at the end, waiting for the next viseme
+    std::size_t dropped_ = 0;
+};
 
 // A syllable's parts with their times, tiling `time` exactly in integer ticks: the initial (if
 // any; gw kw as a stop and "w") and the parts of the final, labelled in the jyutping (yue) or
