@@ -8,6 +8,7 @@ add_executable(synth_tests
   pipeline_test.cpp
   settings_test.cpp
   statistics_test.cpp
+  streaming_test.cpp
   view_test.cpp)
 target_link_libraries(synth_tests PRIVATE fapgen::synth fapgen_test_support GTest::gtest_main)
 fapgen_target_defaults(synth_tests)
