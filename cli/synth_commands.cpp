@@ -16,11 +16,17 @@
 #include "options.hpp"
 #include "utterance_options.hpp"
 
+#include <cerrno>
 #include <charconv>
 #include <cmath>
+#include <cstring>
+#include <ext/stdio_filebuf.h>
+#include <fcntl.h>
 #include <filesystem>
 #include <fmt/format.h>
+#include <fstream>
 #include <iostream>
+#include <unistd.h>
 
 namespace fapgen::cli {
 namespace {
@@ -40,12 +46,95 @@ std::string layer_help(const LayerInfo& layer) {
 
 // ------------------------------------------------------------------------------------ synth
 
+// An unnamed temporary file for the frames while their count is unknown: beside `out_path`
+// (so that a full disk shows there), or in the temporary directory for standard output and
+// special files. It is gone when closed, whatever happens.
+int unnamed_temporary(const std::string& out_path) {
+    std::error_code ec;
+    const bool beside = out_path != "-" && (!std::filesystem::exists(out_path, ec) ||
+                                            std::filesystem::is_regular_file(out_path, ec));
+    std::filesystem::path dir = beside ? std::filesystem::path(out_path).parent_path()
+                                       : std::filesystem::temp_directory_path();
+    if (dir.empty()) dir = ".";
+    int fd = ::open(dir.c_str(), O_TMPFILE | O_RDWR, 0600);
+    if (fd >= 0) return fd;
+    std::string pattern = (dir / "fapgen-frames.XXXXXX").string();
+    fd = ::mkstemp(pattern.data());
+    if (fd < 0)
+        throw std::runtime_error(
+            fmt::format("{}: cannot create a temporary file for the frames: {}", out_path,
+                        std::strerror(errno)));
+    ::unlink(pattern.c_str());
+    return fd;
+}
+
+// Synthesis as the PWs arrive (docs/streaming.md): each PW's frames are made as soon as every
+// layer has them final. The header's frame count is known only at the end, so the frames go
+// to an unnamed temporary, and the output (complete or not written at all) gets the header
+// and then the frames, copied in constant memory. --live instead announces kMaxFrameCount
+// ("until the stream ends") and writes and flushes the frames as they are made; frames
+// written before an input error stay written.
+void write_synthesis(UtteranceStream& input, const ModelSettings& settings,
+                     const SynthesisOptions& options, const DiagnosticSink& warnings,
+                     const std::string& out_path, const std::string& name, bool live) {
+    Face face = Face::streamed(input.start(), settings, options, warnings);
+    fap::Header header;
+    header.name = name;
+    header.frame_rate = options.fps;
+    header.frame_count = fap::kMaxFrameCount;
+    // Visemes (and expressions) stay in the stream, in the layout of the players that show
+    // them (docs/lips.md, "Visemes").
+    fap::WriteOptions write_options;
+    write_options.keep_high_level =
+        face.channels().writes(fap::kVisemeFap) || face.channels().writes(fap::kExpressionFap);
+    auto synthesize = [&](fap::Writer& writer, bool flush) {
+        auto sink = [&](const fap::Frame& f) { writer.write(f); };
+        std::int64_t written = 0;
+        while (std::optional<UtterancePiece> piece = input.next()) {
+            face.push(piece->word, piece->phones);
+            std::int64_t now = face.render_ready(sink);
+            if (flush && now > written) writer.flush();
+            written = now;
+        }
+        face.finish(input.end());
+        face.render_ready(sink);
+        writer.finish(face.frame_count());
+    };
+    if (live) {
+        std::ofstream file;
+        std::ostream* out = &std::cout;
+        if (out_path != "-") {
+            file.open(out_path, std::ios::binary | std::ios::trunc);
+            if (!file)
+                throw std::runtime_error(fmt::format("{}: cannot open the output file", out_path));
+            out = &file;
+        }
+        fap::Writer writer(*out, header, write_options);
+        writer.flush();
+        synthesize(writer, true);
+        return;
+    }
+    __gnu_cxx::stdio_filebuf<char> frames(unnamed_temporary(out_path),
+                                          std::ios::in | std::ios::out | std::ios::binary, 1 << 16);
+    std::ostream body(&frames);
+    fap::Writer writer(body, header, write_options);
+    synthesize(writer, false);
+    body.flush();
+    if (!body) throw std::runtime_error(fmt::format("{}: cannot write the frames", out_path));
+    const std::size_t announced = fap::header_line(header).size();
+    header.frame_count = face.frame_count();
+    fap::OutputFile output(out_path);
+    output.stream() << fap::header_line(header);
+    output.append_from(frames.fd(), static_cast<std::int64_t>(announced));
+    output.commit();
+}
+
 int run_synth_command(const std::vector<std::string>& args) {
     CommandLine cl{"synth",
                    "fapgen synth --pw ANNOTATION [--timing TIMING|-] [-o OUT.fap|-] "
                    "[--lang yue|cmn] [--fps N] [--seed N] [--head prosodic|random|none] "
                    "[--lips fap|viseme|both|none] [--model FILE] [--strict] [--tier NAME] "
-                   "[--name NAME]",
+                   "[--name NAME] [--live]",
                    "Writes a .fap stream of a face in layers: the lips move with the phones "
                    "(docs/lips.md), and head_pitch (FAP 48) nods once per prosodic word by the "
                    "sine model of Zhang, Wu, Meng and Cai (docs/model.md): Amp and Avg by the "
@@ -53,11 +142,14 @@ int run_synth_command(const std::vector<std::string>& args) {
                    "syllable. With the default --lips fap the stream is in the form every known "
                    "player reads (--lips viseme and both keep FAP 1, for the players that show "
                    "it). It goes to standard output unless -o names a file, which is complete or "
-                   "not written at all. Input errors are reported as FILE:LINE:COL and exit with "
-                   "status 1."};
+                   "not written at all. The PWs are synthesized as they arrive, in constant "
+                   "memory; since the header's frame count is known only at the end, the frames "
+                   "wait in a temporary file until then (--live writes them at once under a "
+                   "header announcing 1000000000 frames). Input errors are reported as "
+                   "FILE:LINE:COL and exit with status 1."};
     UtteranceOptions uo;
     std::string out_path = "-", stream_name;
-    bool strict = false;
+    bool strict = false, live = false;
     std::vector<std::string> layer_modes;
     for (const LayerInfo* layer : layer_table())
         layer_modes.emplace_back(layer->default_mode);
@@ -73,7 +165,12 @@ int run_synth_command(const std::vector<std::string>& args) {
         "stream name in the header (default: the output file's name, or fapgen.fap on standard "
         "output); with it, the bytes do not depend on where the stream is written")(
         "strict", po::bool_switch(&strict),
-        "input a layer can only guess at is an error, not a warning (a phone no table maps)");
+        "input a layer can only guess at is an error, not a warning (a phone no table maps)")(
+        "live", po::bool_switch(&live),
+        "write each PW's frames as soon as they are final, flushed, under a header that "
+        "announces the most frames the format allows (1000000000, until the stream ends): "
+        "for a player or pipe that reads as the timing comes (docs/streaming.md); frames "
+        "written before an input error stay written");
     for (std::size_t i = 0; i < layer_table().size(); ++i) {
         const LayerInfo& layer = *layer_table()[i];
         cl.options.add_options()(
@@ -115,34 +212,22 @@ int run_synth_command(const std::vector<std::string>& args) {
     }
     try {
         ModelSettings settings = load_settings(uo.model_path);
-        Utterance utterance = read_utterance(uo, *language, settings, fps);
+        UtteranceSource source(uo, *language, settings, fps);
         SynthesisOptions options;
         options.fps = fps;
         options.seed = seed.value_or(settings.seed);
         options.layers = layers;
         options.strict = strict;
-        Face face(utterance, settings, options, [&](const Diagnostic& d) {
+        auto warnings = [&](const Diagnostic& d) {
             Diagnostic shown = d;
             if (shown.where.file.empty()) shown.where.file = uo.pw_path;
             fmt::print(stderr, "{}\n", shown);
-        });
-
-        fap::Header header;
-        header.name = !stream_name.empty() ? fap::compatible_name(stream_name)
-                      : out_path == "-"    ? "fapgen.fap"
-                                           : std::filesystem::path(out_path).filename().string();
-        header.frame_rate = fps;
-        header.frame_count = face.frame_count();
-        fap::OutputFile output(out_path);
-        // Visemes (and expressions) stay in the stream, in the layout of the players that show
-        // them (docs/lips.md, "Visemes").
-        fap::WriteOptions write_options;
-        write_options.keep_high_level =
-            face.channels().writes(fap::kVisemeFap) || face.channels().writes(fap::kExpressionFap);
-        fap::Writer writer(output.stream(), header, write_options);
-        face.render([&](const fap::Frame& f) { writer.write(f); });
-        writer.finish();
-        output.commit();
+        };
+        const std::string name = !stream_name.empty() ? fap::compatible_name(stream_name)
+                                 : out_path == "-"
+                                     ? "fapgen.fap"
+                                     : std::filesystem::path(out_path).filename().string();
+        write_synthesis(source.stream(), settings, options, warnings, out_path, name, live);
     } catch (const Error& e) {
         fmt::print(stderr, "{}\n", e.diagnostic());
         return kExitFailed;

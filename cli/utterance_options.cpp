@@ -78,6 +78,28 @@ Utterance read_utterance(const UtteranceOptions& o, Language language,
                           [](const Diagnostic& d) { fmt::print(stderr, "{}\n", d); });
 }
 
+UtteranceSource::UtteranceSource(const UtteranceOptions& o, Language language,
+                                 const ModelSettings& settings, int fps) {
+    UtteranceInput input;
+    input.fps = fps;
+    input.language = language;
+    input.reading_notes = o.verbose;
+    input.timing_options.tier = o.tier;
+    if (o.timing_format != "auto") input.timing_format = o.timing_format;
+    if (!o.timing_path.empty()) {
+        timing_.emplace(o.timing_path);
+        input.timing = &timing_->stream();
+        input.timing_name = timing_->display_name();
+    }
+    if (!o.pw_path.empty()) {
+        pw_.emplace(o.pw_path);
+        input.annotation = &pw_->stream();
+        input.annotation_name = pw_->display_name();
+    }
+    stream_ = std::make_unique<UtteranceStream>(
+        input, settings, [](const Diagnostic& d) { fmt::print(stderr, "{}\n", d); });
+}
+
 // Usage checks shared by synth and analyze; returns an exit status on trouble.
 std::optional<int> check_utterance_options(std::string_view command, const UtteranceOptions& o) {
     if (o.pw_path.empty() && o.timing_path.empty()) { // a syllable list needs no --pw

@@ -4,8 +4,10 @@
 
 #include "fapgen/synth/model.hpp"
 #include "fapgen/synth/utterance.hpp"
+#include "input.hpp"
 #include "options.hpp"
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -40,6 +42,18 @@ std::optional<synth::Language> parse_language(std::string_view command, const st
 // Reads and times the whole utterance: every input error is raised here, before any output.
 synth::Utterance read_utterance(const UtteranceOptions& o, synth::Language language,
                                 const synth::ModelSettings& settings, int fps);
+
+// The utterance of the options read one PW at a time (synth): the open files and the stream.
+class UtteranceSource {
+public:
+    UtteranceSource(const UtteranceOptions& o, synth::Language language,
+                    const synth::ModelSettings& settings, int fps);
+    synth::UtteranceStream& stream() { return *stream_; }
+
+private:
+    std::optional<InputFile> timing_, pw_;
+    std::unique_ptr<synth::UtteranceStream> stream_;
+};
 
 // Usage checks shared by the commands that read an utterance; returns an exit status on
 // trouble.

@@ -3,6 +3,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <fcntl.h>
 #include <fmt/format.h>
 #include <iostream>
 #include <stdexcept>
@@ -80,6 +81,55 @@ void OutputFile::commit() {
         throw std::runtime_error(
             fmt::format("{}: cannot replace the output file: {}", path_, ec.message()));
     committed_ = true;
+}
+
+void OutputFile::append_from(int fd, std::int64_t offset) {
+    file_.flush();
+    if (!file_) throw std::runtime_error(fmt::format("{}: cannot write the output file", path_));
+    int out = ::open(temporary_.c_str(), O_WRONLY | O_APPEND);
+    if (out < 0)
+        throw std::runtime_error(
+            fmt::format("{}: cannot write the output file: {}", path_, std::strerror(errno)));
+    auto fail = [&](const char* what) {
+        int e = errno;
+        ::close(out);
+        throw std::runtime_error(fmt::format("{}: cannot {}: {}", path_, what, std::strerror(e)));
+    };
+    off_t from = static_cast<off_t>(offset);
+    bool kernel_copy = true;
+    for (;;) {
+        ssize_t n = -1;
+        if (kernel_copy) {
+            n = ::copy_file_range(fd, &from, out, nullptr, 1 << 30, 0);
+            if (n < 0 && (errno == EXDEV || errno == EINVAL || errno == ENOSYS ||
+                          errno == EOPNOTSUPP || errno == EBADF)) {
+                kernel_copy = false;
+                continue;
+            }
+        } else {
+            char buffer[1 << 16];
+            n = ::pread(fd, buffer, sizeof buffer, from);
+            if (n > 0) {
+                for (ssize_t done = 0; done < n;) {
+                    ssize_t w = ::write(out, buffer + done, static_cast<std::size_t>(n - done));
+                    if (w < 0) {
+                        if (errno == EINTR) continue;
+                        fail("write the output file");
+                    }
+                    done += w;
+                }
+                from += n;
+            }
+        }
+        if (n == 0) break;
+        if (n < 0) {
+            if (errno == EINTR) continue;
+            fail("copy the stream into the output file");
+        }
+    }
+    if (::close(out) != 0) fail("write the output file");
+    // The stream writes after what was appended.
+    file_.seekp(0, std::ios::end);
 }
 
 void OutputFile::copy_out() {

@@ -77,8 +77,7 @@ struct Writer::Impl {
         report.version_changed = header.version != "2.1";
         header.name = std::move(name);
         header.version = "2.1";
-        out << fmt::format("{} {} {} {}\n", header.version, header.name,
-                           format_frame_rate(header.frame_rate), header.frame_count);
+        out << header_line(header);
         set_mask_line(Mask{});
     }
 
@@ -190,9 +189,15 @@ struct Writer::Impl {
         emit(frame);
     }
 
-    const WriteReport& finish() {
+    const WriteReport& finish() { return finish_at(header.frame_count); }
+
+    const WriteReport& finish_at(std::int64_t frames) {
+        if (frames < next_index || frames > header.frame_count)
+            throw std::invalid_argument(fmt::format(
+                "fap::Writer: ending at {} frames, after frame {} of a header announcing {}",
+                frames, next_index - 1, header.frame_count));
         if (!finished) {
-            fill_to(header.frame_count);
+            fill_to(frames);
             flush_buffer();
             out.flush();
             finished = true;
@@ -217,6 +222,21 @@ void Writer::write(const Frame& frame) {
 
 const WriteReport& Writer::finish() {
     return impl_->finish();
+}
+
+const WriteReport& Writer::finish(std::int64_t frame_count) {
+    return impl_->finish_at(frame_count);
+}
+
+void Writer::flush() {
+    impl_->flush_buffer();
+    impl_->out.flush();
+    if (!impl_->out) throw std::runtime_error("cannot write the stream (disk full or closed?)");
+}
+
+std::string header_line(const Header& header) {
+    return fmt::format("{} {} {} {}\n", "2.1", compatible_name(header.name),
+                       format_frame_rate(header.frame_rate), header.frame_count);
 }
 
 } // namespace fapgen::fap

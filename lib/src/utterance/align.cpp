@@ -49,10 +49,32 @@ SyllableClock SyllableClock::nominal(Ticks syllable_duration) {
     return clock;
 }
 
+SyllableClock SyllableClock::from_reader(std::function<std::optional<TimedSegment>()> next,
+                                         std::string timing_file) {
+    SyllableClock clock;
+    clock.pull_ = std::move(next);
+    clock.timing_file_ = std::move(timing_file);
+    return clock;
+}
+
+const TimedSegment* SyllableClock::next_segment() {
+    if (timing_) {
+        const std::vector<TimedSegment>& segments = timing_->segments;
+        return next_segment_ < segments.size() ? &segments[next_segment_++] : nullptr;
+    }
+    if (pulled_) last_pulled_ = std::move(pulled_);
+    pulled_ = pull_();
+    if (!pulled_) return nullptr;
+    ++pulled_count_;
+    if (!is_silence_label(pulled_->label)) ++spoken_pulled_;
+    pulled_end_ = std::max(pulled_end_, pulled_->time.end);
+    return &*pulled_;
+}
+
 TimedWord SyllableClock::place(ProsodicWord word) {
     TimedWord timed;
     timed.syllables.reserve(word.syllables.size());
-    if (!timing_) {
+    if (!timing_ && !pull_) {
         for (std::size_t i = 0; i < word.syllables.size(); ++i) {
             timed.syllables.push_back({nominal_time_, nominal_time_ + nominal_duration_});
             nominal_time_ += nominal_duration_;
@@ -62,14 +84,27 @@ TimedWord SyllableClock::place(ProsodicWord word) {
         timed.word = std::move(word);
         return timed;
     }
-    const std::vector<TimedSegment>& segments = timing_->segments;
     std::vector<std::string_view> characters = fap::utf8::split(word.text);
     if (characters.size() != word.syllables.size()) characters.clear();
     for (std::size_t i = 0; i < word.syllables.size(); ++i) {
         const Syllable& syllable = word.syllables[i];
-        while (next_segment_ < segments.size() && is_silence_label(segments[next_segment_].label))
-            ++next_segment_;
-        if (next_segment_ == segments.size()) {
+        const TimedSegment* next = next_segment();
+        while (next && is_silence_label(next->label))
+            next = next_segment();
+        if (!next && !timing_) {
+            // At the timing's last segment, as the grouping of a whole timing reports it.
+            const TimedSegment* last = last_pulled_ ? &*last_pulled_ : nullptr;
+            std::string message = fmt::format(
+                "expected the syllable '{}' of the annotation ({}), found the end of the timing "
+                "after its {} syllables",
+                syllable.text, word.syllable_position(i), spoken_pulled_);
+            if (!last)
+                throw word.error(syllable.column, syllable.text.size(), "count-mismatch",
+                                 fmt::format("{} in {}", message, timing_file_));
+            throw timing_error(*last, "count-mismatch", message);
+        }
+        if (!next) {
+            const std::vector<TimedSegment>& segments = timing_->segments;
             std::size_t paired = 0;
             for (const TimedSegment& s : segments)
                 paired += is_silence_label(s.label) ? 0 : 1;
@@ -83,7 +118,7 @@ TimedWord SyllableClock::place(ProsodicWord word) {
                                 ? std::string()
                                 : fmt::format(" (last at line {})", segments.back().where.line)));
         }
-        const TimedSegment& segment = segments[next_segment_++];
+        const TimedSegment& segment = *next;
         if (!label_matches(segment.label, syllable,
                            characters.empty() ? std::string_view() : characters[i]))
             throw timing_error(segment, "label-mismatch",
@@ -104,12 +139,24 @@ TimedWord SyllableClock::place(ProsodicWord word) {
             if (p.time.end >= p.time.start) // a final stop of 0 ms still closes the lips
                 phones_.push_back(p.time, Phone{p.label, p.where, syllables_placed_});
         ++syllables_placed_;
+        if (pull_)
+            last_syllable_ = fmt::format("'{}' ({})", syllable.text, word.syllable_position(i));
     }
     timed.word = std::move(word);
     return timed;
 }
 
-void SyllableClock::finish(const SourceLocation& annotation_end) const {
+void SyllableClock::finish(const SourceLocation& annotation_end) {
+    if (pull_) {
+        while (const TimedSegment* s = next_segment()) {
+            if (is_silence_label(s->label)) continue;
+            throw timing_error(*s, "count-mismatch",
+                               fmt::format("expected no more syllables after the last syllable "
+                                           "{}, found '{}'",
+                                           last_syllable_, s->label));
+        }
+        return;
+    }
     if (!timing_) return;
     const std::vector<TimedSegment>& segments = timing_->segments;
     for (std::size_t i = next_segment_; i < segments.size(); ++i) {
@@ -123,6 +170,7 @@ void SyllableClock::finish(const SourceLocation& annotation_end) const {
 }
 
 Ticks SyllableClock::end_of_speech() const {
+    if (pull_) return pulled_end_;
     if (!timing_) return nominal_time_;
     Ticks end = 0;
     for (const TimedSegment& s : timing_->segments)

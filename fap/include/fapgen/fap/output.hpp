@@ -3,6 +3,7 @@
 // commit, from a temporary in the temporary directory.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <ostream>
@@ -19,6 +20,9 @@ public:
     OutputFile& operator=(const OutputFile&) = delete;
 
     std::ostream& stream();
+    // Appends the bytes of the open file `fd` from `offset` to its end, in constant memory
+    // (copy_file_range where the kernel can, read and write otherwise). Throws on failure.
+    void append_from(int fd, std::int64_t offset);
     // Flushes, then renames the temporary over the destination. Throws on failure.
     void commit();
     const std::string& path() const { return path_; }

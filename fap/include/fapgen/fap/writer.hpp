@@ -48,11 +48,19 @@ public:
     // Fills any frames left up to the frame count and flushes. Throws std::runtime_error
     // if the stream cannot be written.
     const WriteReport& finish();
+    // Ends a stream whose header announced more frames than it has (a live stream, announced
+    // with kMaxFrameCount): fills any frames left up to `frame_count` and flushes.
+    const WriteReport& finish(std::int64_t frame_count);
+    // Writes what is formatted so far and flushes the stream (for a live stream's readers).
+    void flush();
 
 private:
     struct Impl;
     std::unique_ptr<Impl> impl_;
 };
+
+// The header line the writer writes for `header` ("2.1 NAME FPS FRAMES\n").
+std::string header_line(const Header& header);
 
 // The name as the most compatible form needs it: one token, never empty.
 std::string compatible_name(std::string_view name);

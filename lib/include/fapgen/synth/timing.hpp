@@ -98,5 +98,27 @@ Timing read_timing(std::istream& in, const std::string& file_name,
 // and which one the numbers would fit). Every reader calls it; public for readers elsewhere.
 void check_plausible_timing(const Timing& timing, std::string_view unit,
                             const TimingOptions& options);
+// The same checks a segment at a time, for timing read as it arrives.
+class TimingChecker {
+public:
+    TimingChecker(std::string_view unit, const TimingOptions& options);
+    void check(const TimedSegment& segment);
+
+private:
+    std::string unit_;
+    TimingOptions options_;
+    bool has_previous_ = false;
+    Interval previous_time_;
+    std::string previous_label_;
+    std::size_t previous_line_ = 0;
+};
+
+// The format a timing is read in: `forced_format` (--timing-format), or the one detected from
+// `head` (the file's first 4 KiB), with a note "detected timing format X" to `notes`. Throws
+// fapgen::Error as read_timing does.
+const TimingFormat& choose_timing_format(std::string_view head, const std::string& file_name,
+                                         std::optional<std::string_view> forced_format,
+                                         const DiagnosticSink& notes = {});
+inline constexpr std::size_t kTimingDetectionHead = 4096;
 
 } // namespace fapgen::synth

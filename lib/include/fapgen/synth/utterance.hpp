@@ -8,7 +8,9 @@
 #include "fapgen/synth/time.hpp"
 #include "fapgen/synth/timing.hpp"
 
+#include <functional>
 #include <istream>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -63,12 +65,17 @@ public:
     // `timing_file` names the timing in messages.
     static SyllableClock from_timing(Timing timing, std::string timing_file);
     static SyllableClock nominal(Ticks syllable_duration);
+    // Segments pulled one at a time from `next` (nullopt at the end of the timing), so that a PW
+    // is timed as soon as its syllables have arrived. The timing is syllable-level: messages
+    // about a timing that ends early or goes on point at its segments.
+    static SyllableClock from_reader(std::function<std::optional<TimedSegment>()> next,
+                                     std::string timing_file);
 
     // Times the next PW. Throws fapgen::Error on a label or count mismatch, naming both files.
     TimedWord place(ProsodicWord word);
     // Checks that the timing has no syllables left; `annotation_end` names where the
     // annotation ended. Throws fapgen::Error otherwise.
-    void finish(const SourceLocation& annotation_end) const;
+    void finish(const SourceLocation& annotation_end);
     // End of the speech: the last segment of the timing (silences included), or of the last
     // nominal syllable placed.
     Ticks end_of_speech() const;
@@ -79,7 +86,15 @@ public:
 
 private:
     SyllableClock() = default;
+    // The next segment, or nullptr at the end of the timing.
+    const TimedSegment* next_segment();
     std::optional<Timing> timing_;
+    std::function<std::optional<TimedSegment>()> pull_;
+    std::optional<TimedSegment> pulled_;
+    std::size_t pulled_count_ = 0, spoken_pulled_ = 0;
+    Ticks pulled_end_ = 0;
+    std::optional<TimedSegment> last_pulled_; // for "the timing ended here"
+    std::string last_syllable_;               // "'si6' (two-pw.pw:2:9)"
     std::string timing_file_;
     std::size_t next_segment_ = 0;
     Ticks nominal_duration_ = 0;
@@ -114,6 +129,48 @@ inline constexpr Ticks kMaxSpeech = 1'000'000 * kTicksPerSecond;
 // detected timing format, written syllables their characters cannot be read as) go to `notes`.
 Utterance load_utterance(const UtteranceInput& input, const ModelSettings& settings,
                          const DiagnosticSink& notes = {});
+
+// An utterance read one PW at a time. The annotation is read a line at a time; the timing,
+// when it is a syllable-level Audacity label track, a segment at a time, so that each PW
+// comes out as soon as its last syllable's segment has arrived; other timing formats, and a
+// label track whose first PW's labels are not its syllables (phones, to be grouped), are read
+// whole first (load_utterance). Errors are raised as load_utterance raises them, each before
+// the PW it concerns is given out.
+struct UtterancePiece {
+    TimedWord word;
+    std::vector<Timed<Phone>> phones; // of the PW's syllables, in time order
+};
+
+class UtteranceStream {
+public:
+    // The timing's format is detected from its first 4 KiB (read before the first PW) unless
+    // input.timing_format forces it.
+    UtteranceStream(const UtteranceInput& input, const ModelSettings& settings,
+                    const DiagnosticSink& notes = {});
+    ~UtteranceStream();
+    UtteranceStream(const UtteranceStream&) = delete;
+    UtteranceStream& operator=(const UtteranceStream&) = delete;
+
+    // The utterance's language and phone origin, for Face::streamed (no words or phones).
+    const Utterance& start() const;
+    // The next PW, or nullopt after the last one. Throws fapgen::Error on bad input.
+    std::optional<UtterancePiece> next();
+    // The end of the speech, once next() has returned nullopt.
+    Ticks end() const;
+    // Whether the PWs are read as they come (false: the input was read whole first).
+    bool incremental() const;
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+// The phones of a timed word from its syllables' romanisation (as phones_from_romanisation
+// makes them); `first_syllable` is the word's first syllable counted over the utterance.
+std::vector<Timed<Phone>> romanisation_phones(const TimedWord& word, std::size_t first_syllable,
+                                              Language language,
+                                              const lips::SyllableSplitSettings& settings,
+                                              FrameClock clock);
 
 // The phones of timed words that carry none, from their syllables' romanisation: each
 // syllable's initial and the parts of its final, timed by `settings` (docs/phone-sets.md,

@@ -65,23 +65,19 @@ bool detect_audacity(std::string_view head) {
     return false;
 }
 
-Timing read_audacity(std::istream& in, const std::string& file_name) {
-    Timing timing;
-    timing.format = "audacity";
-    timing.level = SegmentLevel::syllable;
-    std::string line;
-    std::size_t line_number = 0;
-    Ticks previous_end = 0;
-    std::size_t previous_line = 0;
-    std::string last_line; // for "found none" at the end
-    while (text::read_line(in, line)) {
-        ++line_number;
-        last_line = line;
+AudacityReader::AudacityReader(std::istream& in, std::string file_name)
+    : in_(in), file_name_(std::move(file_name)) {}
+
+std::optional<TimedSegment> AudacityReader::next() {
+    std::string& line = line_;
+    while (text::read_line(in_, line)) {
+        ++line_number_;
+        last_line_ = line;
         if (line.find_first_not_of(" \t") == std::string::npos) continue;
         if (line.front() == '\\') continue; // spectral-selection row of the label above
         auto error = [&](std::size_t column, std::size_t span, std::string code,
                          std::string message) {
-            return error_at({file_name, line_number, column}, line, span, std::move(code),
+            return error_at({file_name_, line_number_, column}, line, span, std::move(code),
                             std::move(message));
         };
         std::vector<Field> fields = split_label_line(line);
@@ -108,31 +104,42 @@ Timing read_audacity(std::istream& in, const std::string& file_name) {
         segment.time.start = *times[0];
         segment.time.end = *times[1];
         segment.label = fields.size() > 2 ? std::string(fields[2].text) : std::string();
-        segment.where = {file_name, line_number, fields[2].column};
+        segment.where = {file_name_, line_number_, fields[2].column};
         segment.source_line = line;
         if (segment.time.end < segment.time.start)
             throw error(fields[1].column, fields[1].text.size(), "backward-interval",
                         fmt::format("expected an end time at or after the start {} s, found {} "
                                     "s (a backward interval)",
                                     fields[0].text, fields[1].text));
-        if (segment.time.start < previous_end)
+        if (segment.time.start < previous_end_)
             throw error(fields[0].column, fields[0].text.size(), "overlapping-interval",
                         fmt::format("expected a start at or after {} s, where the interval of "
                                     "line {} ends, found {} s (overlapping intervals)",
-                                    text::format_seconds(previous_end), previous_line,
+                                    text::format_seconds(previous_end_), previous_line_,
                                     fields[0].text));
-        previous_end = segment.time.end;
-        previous_line = line_number;
-        timing.segments.push_back(std::move(segment));
+        previous_end_ = segment.time.end;
+        previous_line_ = line_number_;
+        ++segments_;
+        return segment;
     }
-    if (in.bad())
-        throw error_at({file_name, line_number, 0}, "", 1, "read-error",
+    if (in_.bad())
+        throw error_at({file_name_, line_number_, 0}, "", 1, "read-error",
                        "expected readable text, found an I/O error");
-    if (timing.segments.empty()) // as the other readers: just after the last line
-        throw error_at({file_name, std::max<std::size_t>(line_number, 1), last_line.size() + 1},
-                       last_line, 1, "empty-timing",
+    if (segments_ == 0) // as the other readers: just after the last line
+        throw error_at({file_name_, std::max<std::size_t>(line_number_, 1), last_line_.size() + 1},
+                       last_line_, 1, "empty-timing",
                        "expected 'start<TAB>end<TAB>label' lines (Audacity label, seconds), "
                        "found none");
+    return std::nullopt;
+}
+
+Timing read_audacity(std::istream& in, const std::string& file_name) {
+    Timing timing;
+    timing.format = "audacity";
+    timing.level = SegmentLevel::syllable;
+    AudacityReader reader(in, file_name);
+    while (std::optional<TimedSegment> segment = reader.next())
+        timing.segments.push_back(std::move(*segment));
     return timing;
 }
 

@@ -50,7 +50,7 @@ constexpr std::array<TimingFormat, 10> kFormats{{
      read_pho},
 }};
 
-constexpr std::size_t kDetectionHead = 4096;
+constexpr std::size_t kDetectionHead = kTimingDetectionHead;
 
 } // namespace
 
@@ -77,11 +77,9 @@ std::string timing_format_keys() {
     return keys;
 }
 
-Timing read_timing(std::istream& in, const std::string& file_name,
-                   std::optional<std::string_view> forced_format, const TimingOptions& options,
-                   const DiagnosticSink& notes) {
-    // Read once: standard input cannot be rewound after detection looked at it.
-    std::string content{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+const TimingFormat& choose_timing_format(std::string_view content, const std::string& file_name,
+                                         std::optional<std::string_view> forced_format,
+                                         const DiagnosticSink& notes) {
     const TimingFormat* format = nullptr;
     if (forced_format) {
         format = find_timing_format(*forced_format);
@@ -90,36 +88,45 @@ Timing read_timing(std::istream& in, const std::string& file_name,
                            fmt::format("expected a timing format among {}, found '{}' "
                                        "(--timing-format)",
                                        timing_format_keys(), *forced_format));
-    } else {
-        std::istringstream head_stream(content.substr(0, kDetectionHead));
-        std::string head = timing_text::read_all_utf8(head_stream);
-        format = detect_timing_format(head);
-        if (!format) {
-            std::vector<std::string_view> lines = timing_text::split_lines(head);
-            std::size_t first = 0;
-            while (first < lines.size() && timing_text::is_blank(lines[first]))
-                ++first;
-            if (first == lines.size())
-                throw error_at({file_name, 1, 1}, "", 1, "empty-timing",
-                               "expected a timing file, found an empty one");
-            throw error_at({file_name, first + 1, 1}, std::string(lines[first]),
-                           lines[first].size(), "unknown-timing-format",
-                           fmt::format("expected a timing file in one of the formats {} "
-                                       "(docs/timing-formats.md), found a line none of them "
-                                       "starts with; --timing-format NAME forces one",
-                                       timing_format_keys()));
-        }
-        if (notes)
-            notes({Severity::note,
-                   {file_name, 0, 0},
-                   fmt::format("detected timing format '{}' ({}; times in {})", format->key,
-                               format->description, format->unit),
-                   "",
-                   1,
-                   "timing-format"});
+        return *format;
     }
+    std::istringstream head_stream(std::string(content.substr(0, kDetectionHead)));
+    std::string head = timing_text::read_all_utf8(head_stream);
+    format = detect_timing_format(head);
+    if (!format) {
+        std::vector<std::string_view> lines = timing_text::split_lines(head);
+        std::size_t first = 0;
+        while (first < lines.size() && timing_text::is_blank(lines[first]))
+            ++first;
+        if (first == lines.size())
+            throw error_at({file_name, 1, 1}, "", 1, "empty-timing",
+                           "expected a timing file, found an empty one");
+        throw error_at({file_name, first + 1, 1}, std::string(lines[first]), lines[first].size(),
+                       "unknown-timing-format",
+                       fmt::format("expected a timing file in one of the formats {} "
+                                   "(docs/timing-formats.md), found a line none of them "
+                                   "starts with; --timing-format NAME forces one",
+                                   timing_format_keys()));
+    }
+    if (notes)
+        notes({Severity::note,
+               {file_name, 0, 0},
+               fmt::format("detected timing format '{}' ({}; times in {})", format->key,
+                           format->description, format->unit),
+               "",
+               1,
+               "timing-format"});
+    return *format;
+}
+
+Timing read_timing(std::istream& in, const std::string& file_name,
+                   std::optional<std::string_view> forced_format, const TimingOptions& options,
+                   const DiagnosticSink& notes) {
+    // Read once: standard input cannot be rewound after detection looked at it.
+    std::string content{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+    const TimingFormat& format = choose_timing_format(content, file_name, forced_format, notes);
     std::istringstream body(content);
-    return format->read(body, file_name, options);
+    return format.read(body, file_name, options);
 }
 
 } // namespace fapgen::synth

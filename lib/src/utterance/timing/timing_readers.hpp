@@ -3,11 +3,29 @@
 
 #include "fapgen/synth/timing.hpp"
 
+#include <istream>
+#include <optional>
+#include <string>
+
 namespace fapgen::synth {
 
 // timing_formats.cpp adapts it to TimingOptions.
 bool detect_audacity(std::string_view head);
 Timing read_audacity(std::istream& in, const std::string& file_name);
+// The label track a line at a time: the next segment, or nullopt at the end (an error when the
+// track had none). read_audacity reads through it.
+class AudacityReader {
+public:
+    AudacityReader(std::istream& in, std::string file_name);
+    std::optional<TimedSegment> next();
+
+private:
+    std::istream& in_;
+    std::string file_name_;
+    std::string line_, last_line_;
+    std::size_t line_number_ = 0, previous_line_ = 0, segments_ = 0;
+    Ticks previous_end_ = 0;
+};
 
 bool detect_textgrid(std::string_view head);
 Timing read_textgrid(std::istream& in, const std::string& file_name, const TimingOptions& options);

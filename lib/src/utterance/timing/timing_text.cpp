@@ -187,56 +187,67 @@ Error segment_error(const TimedSegment& s, std::string code, std::string message
 
 } // namespace
 
+TimingChecker::TimingChecker(std::string_view unit, const TimingOptions& options)
+    : unit_(unit), options_(options) {}
+
+void TimingChecker::check(const TimedSegment& s) {
+    using timing_text::seconds_text;
+    const std::string_view unit = unit_;
+    const TimingOptions& options = options_;
+    const bool previous = has_previous_;
+    if (s.time.start < 0)
+        throw segment_error(s, "negative-time",
+                            fmt::format("expected times >= 0, found '{}' starting at {}{}", s.label,
+                                        seconds_text(s.time.start), unit_hint(0, unit, options)));
+    if (s.time.end > options.latest_time)
+        throw segment_error(s, "implausible-time",
+                            timing_text::late_time_message(s.label, s.time.end, unit, options));
+    if (s.time.end < s.time.start)
+        throw segment_error(
+            s, "backward-interval",
+            fmt::format("expected '{}' to end at or after its start {}, found an end at {} "
+                        "(a backward interval; times read as {})",
+                        s.label, seconds_text(s.time.start), seconds_text(s.time.end), unit));
+    if (previous && s.time.start < previous_time_.start)
+        throw segment_error(
+            s, "non-monotonic",
+            fmt::format("expected segments in time order, found '{}' starting at {}, before "
+                        "'{}' of line {} at {} (times read as {})",
+                        s.label, seconds_text(s.time.start), previous_label_, previous_line_,
+                        seconds_text(previous_time_.start), unit));
+    if (previous && s.time.start < previous_time_.end)
+        throw segment_error(
+            s, "overlapping-interval",
+            fmt::format("expected '{}' to start at or after {}, where '{}' of line {} ends, "
+                        "found {} (overlapping segments; times read as {})",
+                        s.label, seconds_text(previous_time_.end), previous_label_, previous_line_,
+                        seconds_text(s.time.start), unit));
+    if (!is_silence_label(s.label)) {
+        Ticks duration = s.time.end - s.time.start;
+        if (duration > options.longest_segment)
+            throw segment_error(s, "implausible-duration",
+                                fmt::format("expected '{}' to last at most {}, found {}{}", s.label,
+                                            seconds_text(options.longest_segment),
+                                            seconds_text(duration),
+                                            unit_hint(duration, unit, options)));
+        if (duration < options.shortest_segment)
+            throw segment_error(s, "implausible-duration",
+                                fmt::format("expected '{}' to last at least {}, found {}{}",
+                                            s.label, seconds_text(options.shortest_segment),
+                                            seconds_text(duration),
+                                            unit_hint(duration, unit, options)));
+    }
+    has_previous_ = true;
+    previous_time_ = s.time;
+    previous_label_ = s.label;
+    previous_line_ = s.where.line;
+}
+
 void check_plausible_timing(const Timing& timing, std::string_view unit,
                             const TimingOptions& options) {
-    using timing_text::seconds_text;
-    const TimedSegment* previous = nullptr;
-    for (const TimedSegment& s : timing.segments) {
-        if (s.time.start < 0)
-            throw segment_error(s, "negative-time",
-                                fmt::format("expected times >= 0, found '{}' starting at {}{}",
-                                            s.label, seconds_text(s.time.start),
-                                            unit_hint(0, unit, options)));
-        if (s.time.end > options.latest_time)
-            throw segment_error(s, "implausible-time",
-                                timing_text::late_time_message(s.label, s.time.end, unit, options));
-        if (s.time.end < s.time.start)
-            throw segment_error(
-                s, "backward-interval",
-                fmt::format("expected '{}' to end at or after its start {}, found an end at {} "
-                            "(a backward interval; times read as {})",
-                            s.label, seconds_text(s.time.start), seconds_text(s.time.end), unit));
-        if (previous && s.time.start < previous->time.start)
-            throw segment_error(
-                s, "non-monotonic",
-                fmt::format("expected segments in time order, found '{}' starting at {}, before "
-                            "'{}' of line {} at {} (times read as {})",
-                            s.label, seconds_text(s.time.start), previous->label,
-                            previous->where.line, seconds_text(previous->time.start), unit));
-        if (previous && s.time.start < previous->time.end)
-            throw segment_error(
-                s, "overlapping-interval",
-                fmt::format("expected '{}' to start at or after {}, where '{}' of line {} ends, "
-                            "found {} (overlapping segments; times read as {})",
-                            s.label, seconds_text(previous->time.end), previous->label,
-                            previous->where.line, seconds_text(s.time.start), unit));
-        if (!is_silence_label(s.label)) {
-            Ticks duration = s.time.end - s.time.start;
-            if (duration > options.longest_segment)
-                throw segment_error(s, "implausible-duration",
-                                    fmt::format("expected '{}' to last at most {}, found {}{}",
-                                                s.label, seconds_text(options.longest_segment),
-                                                seconds_text(duration),
-                                                unit_hint(duration, unit, options)));
-            if (duration < options.shortest_segment)
-                throw segment_error(s, "implausible-duration",
-                                    fmt::format("expected '{}' to last at least {}, found {}{}",
-                                                s.label, seconds_text(options.shortest_segment),
-                                                seconds_text(duration),
-                                                unit_hint(duration, unit, options)));
-        }
-        previous = &s;
-    }
+    TimingChecker checker(unit, options);
+    for (const TimedSegment& s : timing.segments)
+        checker.check(s);
 }
 
 } // namespace fapgen::synth
