@@ -98,6 +98,12 @@ constexpr std::array<DeviationInfo, kDeviationCount> kDeviations{{
      "no-final-newline",
      {P::greta},
      "no newline at the end of the file: Greta's reader would loop on the last line"},
+    {Deviation::open_frame_count,
+     "open-frame-count",
+     {P::xface, P::greta, P::vreng},
+     "a header announcing the most frames the format allows (\"until the stream ends\", as "
+     "fapgen synth --live writes it) and fewer frames: Greta and VREng need the exact frame "
+     "count, and Xface sizes its buffers from it"},
 }};
 
 constexpr bool deviation_table_in_order() {
@@ -600,7 +606,14 @@ struct Reader::Impl {
         if (!next_content_line()) {
             finished = true;
             const std::int64_t last = header.frame_count - 1;
-            if (previous_index < last) {
+            if (previous_index < last && header.frame_count == kMaxFrameCount) {
+                // A live stream: its length was unknown when the header was written.
+                deviate(Deviation::open_frame_count, point_at_end(), 1,
+                        fmt::format(
+                            "{} in the file, {} announced on line {}",
+                            plural(static_cast<std::size_t>(previous_index + 1), "frame", "frames"),
+                            kMaxFrameCount, header_line));
+            } else if (previous_index < last) {
                 const std::size_t column = point_at_end();
                 std::string found = previous_index < 0
                                         ? std::string("no frame")

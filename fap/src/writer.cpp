@@ -189,7 +189,10 @@ struct Writer::Impl {
         emit(frame);
     }
 
-    const WriteReport& finish() { return finish_at(header.frame_count); }
+    // A live stream (announcing kMaxFrameCount) ends after its last frame.
+    const WriteReport& finish() {
+        return finish_at(header.frame_count == kMaxFrameCount ? next_index : header.frame_count);
+    }
 
     const WriteReport& finish_at(std::int64_t frames) {
         if (frames < next_index || frames > header.frame_count)

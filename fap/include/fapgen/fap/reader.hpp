@@ -36,8 +36,9 @@ enum class Deviation : std::uint8_t {
     numbered_from_1,
     skipped_frames,
     no_final_newline,
+    open_frame_count,
 };
-inline constexpr std::size_t kDeviationCount = 18;
+inline constexpr std::size_t kDeviationCount = 19;
 
 struct DeviationInfo {
     Deviation deviation;

@@ -45,7 +45,8 @@ public:
 
     const Header& header() const;
     void write(const Frame& frame);
-    // Fills any frames left up to the frame count and flushes. Throws std::runtime_error
+    // Fills any frames left up to the frame count (a header announcing kMaxFrameCount, "until
+    // the stream ends", ends after the last frame written) and flushes. Throws std::runtime_error
     // if the stream cannot be written.
     const WriteReport& finish();
     // Ends a stream whose header announced more frames than it has (a live stream, announced
