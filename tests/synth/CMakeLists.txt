@@ -29,3 +29,26 @@ foreach(case ${cli_cases})
                    -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli-work/${case}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.cmake)
 endforeach()
+
+# synth as a stream, from outside: frames out of a pipe fed one PW at a time before its end,
+# and peak memory that does not grow with the input (GNU time measures it; the figure means
+# nothing under the sanitizers).
+find_package(Python3 COMPONENTS Interpreter)
+find_program(FAPGEN_GNU_TIME time PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT Python3_Interpreter_FOUND)
+  message(STATUS "python3 not found: the streaming tests of synth are left out")
+else()
+  set(example ${PROJECT_SOURCE_DIR}/examples/victoria-peak)
+  add_test(NAME synth.stream.live-pipe
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/streaming_cli_test.py live
+                   $<TARGET_FILE:fapgen> ${example}.pw ${example}.txt)
+  if(FAPGEN_GNU_TIME)
+    add_test(NAME synth.stream.memory
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/streaming_cli_test.py
+                     memory ${FAPGEN_GNU_TIME} $<TARGET_FILE:fapgen> ${example}.pw ${example}.txt
+                     10 120)
+    set_tests_properties(synth.stream.memory PROPERTIES LABELS no-sanitizer)
+  else()
+    message(STATUS "/usr/bin/time (Debian package time) not found: synth.stream.memory is left out")
+  endif()
+endif()
