@@ -90,8 +90,12 @@ void write_synthesis(UtteranceStream& input, const ModelSettings& settings,
     auto synthesize = [&](fap::Writer& writer, bool flush) {
         auto sink = [&](const fap::Frame& f) { writer.write(f); };
         std::int64_t written = 0;
+        std::size_t pushed = 0;
         while (std::optional<UtterancePiece> piece = input.next()) {
             face.push(piece->word, piece->phones);
+            // Live, every PW's frames at once; otherwise every 64 PWs, which keeps memory
+            // constant and spares the layers most of the work of moving their windows.
+            if (!flush && ++pushed % 64 != 0) continue;
             std::int64_t now = face.render_ready(sink);
             if (flush && now > written) writer.flush();
             written = now;

@@ -86,7 +86,8 @@ void OutputFile::commit() {
 void OutputFile::append_from(int fd, std::int64_t offset) {
     file_.flush();
     if (!file_) throw std::runtime_error(fmt::format("{}: cannot write the output file", path_));
-    int out = ::open(temporary_.c_str(), O_WRONLY | O_APPEND);
+    // Not O_APPEND, which copy_file_range refuses: the copy goes at the end by offset.
+    int out = ::open(temporary_.c_str(), O_WRONLY);
     if (out < 0)
         throw std::runtime_error(
             fmt::format("{}: cannot write the output file: {}", path_, std::strerror(errno)));
@@ -96,11 +97,13 @@ void OutputFile::append_from(int fd, std::int64_t offset) {
         throw std::runtime_error(fmt::format("{}: cannot {}: {}", path_, what, std::strerror(e)));
     };
     off_t from = static_cast<off_t>(offset);
+    off_t to = ::lseek(out, 0, SEEK_END);
+    if (to < 0) fail("write the output file");
     bool kernel_copy = true;
     for (;;) {
         ssize_t n = -1;
         if (kernel_copy) {
-            n = ::copy_file_range(fd, &from, out, nullptr, 1 << 30, 0);
+            n = ::copy_file_range(fd, &from, out, &to, 1 << 30, 0);
             if (n < 0 && (errno == EXDEV || errno == EINVAL || errno == ENOSYS ||
                           errno == EOPNOTSUPP || errno == EBADF)) {
                 kernel_copy = false;
@@ -111,12 +114,14 @@ void OutputFile::append_from(int fd, std::int64_t offset) {
             n = ::pread(fd, buffer, sizeof buffer, from);
             if (n > 0) {
                 for (ssize_t done = 0; done < n;) {
-                    ssize_t w = ::write(out, buffer + done, static_cast<std::size_t>(n - done));
+                    ssize_t w =
+                        ::pwrite(out, buffer + done, static_cast<std::size_t>(n - done), to);
                     if (w < 0) {
                         if (errno == EINTR) continue;
                         fail("write the output file");
                     }
                     done += w;
+                    to += w;
                 }
                 from += n;
             }
