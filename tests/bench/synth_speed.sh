@@ -7,7 +7,10 @@
 # The inputs are the bundled example (examples/victoria-peak.pw and .txt) repeated until the
 # utterance lasts HOURS hours, each copy's timing shifted by the example's length. Every
 # `fapgen synth` run is timed three times, each followed by `cat OUT > /dev/null`, and peak
-# memory comes from /usr/bin/time -v (Debian package `time`).
+# memory comes from /usr/bin/time -v (Debian package `time`). Then the peak memory of the
+# longest input against the shortest (synth reads and writes PW by PW, so it should not grow),
+# and, with python3, how soon `fapgen synth --live --timing -` fed one PW at a time through a
+# pipe gives its first frames (tests/synth/streaming_cli_test.py live).
 set -euo pipefail
 
 if [[ $# -lt 1 ]]; then
@@ -54,6 +57,7 @@ generate() {
 # Seconds since the epoch, with nanoseconds.
 now() { date +%s.%N; }
 
+declare -A peaks
 # "cpu s" is user + system time: on a shared machine it moves less than the wall time.
 printf '%-5s %-4s %10s %8s %10s %14s %10s %10s\n' hours run "synth s" "cpu s" frames "frames/s" "cat s" "peak MB"
 for h in "${hours[@]}"; do
@@ -69,6 +73,7 @@ for h in "${hours[@]}"; do
         cat_end=$(now)
         frames=$(head -n 1 "$out" | awk '{ print $4 }')
         peak_kb=$(awk -F: '/Maximum resident set size/ { gsub(/ /, "", $2); print $2 }' "$work/time.txt")
+        peaks[$h]=$peak_kb
         cpu=$(awk -F: '/User time|System time/ { sum += $2 } END { print sum }' "$work/time.txt")
         awk -v h="$h" -v r="$run" -v s="$start" -v e="$end" -v c="$cpu" -v f="$frames" \
             -v cs="$cat_start" -v ce="$cat_end" -v kb="$peak_kb" 'BEGIN {
@@ -77,3 +82,18 @@ for h in "${hours[@]}"; do
             }'
     done
 done
+
+# Peak memory of the longest input against the shortest (the last run of each).
+if [[ ${#hours[@]} -gt 1 ]]; then
+    first=${hours[0]}
+    last=${hours[${#hours[@]}-1]}
+    awk -v a="$first" -v b="$last" -v ka="${peaks[$first]}" -v kb="${peaks[$last]}" 'BEGIN {
+        printf "peak memory: %.1f MB for %s h, %.1f MB for %s h (%+.1f %%)\n", ka / 1024, a, kb / 1024, b, (kb - ka) * 100 / ka
+    }'
+fi
+
+# Time to the first frame out of a pipe fed one PW at a time.
+if command -v python3 >/dev/null; then
+    python3 "$here/../synth/streaming_cli_test.py" live "$fapgen" "$examples/victoria-peak.pw" \
+        "$examples/victoria-peak.txt"
+fi

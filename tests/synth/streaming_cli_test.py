@@ -5,7 +5,8 @@
       Feeds `fapgen synth --live --timing -` through a pipe one PW at a time (the segments of
       a PW per write, waiting between writes) and checks that frames come out on standard
       output before the last PW has been written, that the header announces 1000000000 frames,
-      and that the frames are those `fapgen synth -o FILE` writes for the whole input.
+      and that the frames are those `fapgen synth -o FILE` writes for the whole input. Prints
+      after which PW the first frames came out, and how long after that PW was written.
 
   streaming_cli_test.py memory TIME FAPGEN PW TIMING SHORT_MINUTES LONG_MINUTES
       Repeats the example into a short and a long utterance, runs `fapgen synth -o FILE` on
@@ -83,6 +84,7 @@ def live(fapgen, pw_path, timing_path):
         stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.DEVNULL)
     out = b""
     frames_before = None  # the PWs written when the first frame came out
+    first_frame_at = None  # when it came out
 
     def collect(wait):
         nonlocal out
@@ -98,10 +100,18 @@ def live(fapgen, pw_path, timing_path):
             if not data:
                 return
             out += data
+            nonlocal first_frame_at
+            if first_frame_at is None and out.count(b"\n") >= 3:
+                first_frame_at = time.monotonic()
 
+    written_at = []
     for written, chunk in enumerate(chunks, start=1):
-        process.stdin.write("".join(chunk).encode("utf-8"))
-        process.stdin.flush()
+        try:
+            process.stdin.write("".join(chunk).encode("utf-8"))
+            process.stdin.flush()
+        except BrokenPipeError:
+            fail(f"fapgen synth --live stopped reading its timing (exit {process.wait()})")
+        written_at.append(time.monotonic())
         collect(0.3)
         # A frame is a mask line and a values line after the header line.
         if frames_before is None and out.count(b"\n") >= 3:
@@ -123,7 +133,9 @@ def live(fapgen, pw_path, timing_path):
         fail(f"expected the header '2.1 live.fap 25 1000000000', found {header!r}")
     if body != expected.partition(b"\n")[2]:
         fail("expected the frames fapgen synth -o FILE writes for the whole input")
-    print(f"first frames out after {frames_before} of {len(chunks)} PWs")
+    latency = (first_frame_at - written_at[frames_before - 1]) * 1000
+    print(f"first frames out after {frames_before} of {len(chunks)} PWs, {latency:.1f} ms "
+          f"after that PW was written")
 
 
 def repeat(pw_path, timing_path, minutes, work):
