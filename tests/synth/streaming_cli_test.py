@@ -8,6 +8,10 @@
       and that the frames are those `fapgen synth -o FILE` writes for the whole input. Prints
       after which PW the first frames came out, and how long after that PW was written.
 
+  streaming_cli_test.py late-error FAPGEN PW TIMING
+      A malformed timing line after some PWs: `-o FILE` writes no file, `--live -o FILE` keeps
+      the frames made before it (the whole stream's first frames); both exit with status 1.
+
   streaming_cli_test.py memory TIME FAPGEN PW TIMING SHORT_MINUTES LONG_MINUTES
       Repeats the example into a short and a long utterance, runs `fapgen synth -o FILE` on
       each under GNU time (TIME, /usr/bin/time), and checks that the long one's peak resident memory is within 10 % of the short
@@ -138,6 +142,45 @@ def live(fapgen, pw_path, timing_path):
           f"after that PW was written")
 
 
+def late_error(fapgen, pw_path, timing_path):
+    """A malformed line after some PWs: with -o FILE no file is written; with --live the frames
+    made before it stay written, the first frames of the whole stream; both exit with 1."""
+    lines = timing_lines(timing_path)
+    cut = len(lines) * 2 // 3
+    with tempfile.TemporaryDirectory() as work:
+        whole = os.path.join(work, "whole.fap")
+        subprocess.run([fapgen, "synth", "--pw", pw_path, "--timing", timing_path, "-o", whole,
+                        "--name", "late.fap"], check=True, stderr=subprocess.DEVNULL)
+        with open(whole, "rb") as f:
+            expected = f.read().partition(b"\n")[2]
+        timing = os.path.join(work, "late.txt")
+        with open(timing, "w", encoding="utf-8") as f:
+            f.write("".join(lines[:cut]) + "99.0\tlater\tsik6\n")
+        where = f"late.txt:{cut + 1}:6: error:"
+        for live in (False, True):
+            out = os.path.join(work, "late.fap")
+            command = [fapgen, "synth", "--pw", pw_path, "--timing", timing, "-o", out,
+                       "--name", "late.fap"] + (["--live"] if live else [])
+            result = subprocess.run(command, stderr=subprocess.PIPE, text=True)
+            what = "--live" if live else "-o FILE"
+            if result.returncode != 1:
+                fail(f"{what}: expected exit status 1, found {result.returncode}")
+            if where not in result.stderr:
+                fail(f"{what}: expected the error at {where}, found: {result.stderr}")
+            if not live:
+                if os.path.exists(out):
+                    fail("-o FILE: expected no file after an input error, found one")
+                continue
+            with open(out, "rb") as f:
+                header, _, body = f.read().partition(b"\n")
+            if header != b"2.1 late.fap 25 1000000000":
+                fail(f"--live: expected the live header, found {header!r}")
+            if not body or not expected.startswith(body) or body.count(b"\n") < 2:
+                fail("--live: expected the first frames of the whole stream before the error")
+            kept = body.count(b"\n") // 2
+            print(f"--live kept {kept} frames before the error")
+
+
 def repeat(pw_path, timing_path, minutes, work):
     """The example repeated until it lasts `minutes`, each copy's times shifted by its length."""
     pws = [line for line in open(pw_path, encoding="utf-8")
@@ -194,6 +237,8 @@ def memory(time_program, fapgen, pw_path, timing_path, short_minutes, long_minut
 def main():
     if len(sys.argv) >= 5 and sys.argv[1] == "live":
         live(*sys.argv[2:5])
+    elif len(sys.argv) >= 5 and sys.argv[1] == "late-error":
+        late_error(*sys.argv[2:5])
     elif len(sys.argv) >= 8 and sys.argv[1] == "memory":
         memory(*sys.argv[2:6], float(sys.argv[6]), float(sys.argv[7]))
     else:
