@@ -149,6 +149,44 @@ Rendered streamed(const Utterance& u, const ModelSettings& settings,
     return run;
 }
 
+// Lip settings far from the defaults: a longer reach, more closure frames, a part-frame lead.
+ModelSettings unusual_lips() {
+    ModelSettings s;
+    s.lips.window = 600 * kTicksPerMillisecond;
+    s.lips.closure_frames = 2;
+    s.lips.long_closure_frames = 4;
+    s.lips.final_closure_hold_frames = 3;
+    s.lips.closed_pause_min_frames = 5;
+    s.lips.lead_frames = 0.4;
+    s.lips.dominance_exponent = 1.5;
+    return s;
+}
+
+TEST(Streaming, UnusualLipSettingsRenderAsTheWholeUtterance) {
+    const ModelSettings settings = unusual_lips();
+    ASSERT_FALSE(lips::check_lip_settings(settings.lips).has_value());
+    for (Phones phones : {Phones::romanisation, Phones::polly, Phones::azure})
+        for (int fps : {25, 60})
+            for (std::uint64_t seed : {3u, 11u}) {
+                Generator generator(seed + static_cast<std::uint64_t>(fps));
+                const Utterance u = generator.make(40, false, phones, settings, fps);
+                for (const char* lips : {"fap", "viseme", "both"}) {
+                    SynthesisOptions options;
+                    options.fps = fps;
+                    options.seed = seed;
+                    options.layers = {{find_layer("head"), "prosodic"}, {find_layer("lips"), lips}};
+                    const Rendered a = whole(u, settings, options);
+                    const Rendered b = streamed(u, settings, options);
+                    const std::string what = fmt::format("{} phones, {} fps, seed {}, --lips {}",
+                                                         phones_name(phones), fps, seed, lips);
+                    ASSERT_EQ(a.frames.size(), b.frames.size()) << what;
+                    for (std::size_t k = 0; k < a.frames.size(); ++k)
+                        ASSERT_EQ(a.frames[k], b.frames[k]) << what << ", frame " << k;
+                    EXPECT_GT(b.before_last_pw, a.frame_count / 2) << what;
+                }
+            }
+}
+
 TEST(Streaming, EveryModeRendersAsTheWholeUtterance) {
     const ModelSettings settings;
     std::size_t cases = 0;
