@@ -42,6 +42,9 @@ else()
   add_test(NAME synth.stream.live-pipe
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/streaming_cli_test.py live
                    $<TARGET_FILE:fapgen> ${example}.pw ${example}.txt)
+  add_test(NAME synth.stream.live-pipe-htk
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/streaming_cli_test.py live
+                   $<TARGET_FILE:fapgen> ${example}.pw ${example}.txt htk)
   add_test(NAME synth.stream.late-error
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/streaming_cli_test.py
                    late-error $<TARGET_FILE:fapgen> ${example}.pw ${example}.txt)

@@ -1,12 +1,13 @@
 #!/usr/bin/env python3
 """fapgen synth as a stream, from outside the program.
 
-  streaming_cli_test.py live FAPGEN PW TIMING
+  streaming_cli_test.py live FAPGEN PW TIMING [audacity|htk]
       Feeds `fapgen synth --live --timing -` through a pipe one PW at a time (the segments of
       a PW per write, waiting between writes) and checks that frames come out on standard
       output before the last PW has been written, that the header announces 1000000000 frames,
       and that the frames are those `fapgen synth -o FILE` writes for the whole input. Prints
-      after which PW the first frames came out, and how long after that PW was written.
+      after which PW the first frames came out, and how long after that PW was written. With
+      htk, the labels go as HTK labels (integer 100 ns) instead.
 
   streaming_cli_test.py late-error FAPGEN PW TIMING
       A malformed timing line after some PWs: `-o FILE` writes no file, `--live -o FILE` keeps
@@ -74,16 +75,28 @@ def writes_per_pw(counts, lines):
     return chunks
 
 
-def live(fapgen, pw_path, timing_path):
+def as_htk(line):
+    """An Audacity label line as an HTK label line (integer 100 ns)."""
+    start, end, text = (line.rstrip("\n").split("\t") + [""])[:3]
+    return f"{round(float(start) * 1e7)} {round(float(end) * 1e7)} {text.strip() or 'sil'}\n"
+
+
+def live(fapgen, pw_path, timing_path, timing_format="audacity"):
     chunks = writes_per_pw(pw_syllable_counts(pw_path), timing_lines(timing_path))
+    if timing_format == "htk":
+        chunks = [[as_htk(line) for line in chunk] for chunk in chunks]
     with tempfile.TemporaryDirectory() as work:
-        whole = os.path.join(work, "whole.fap")
-        subprocess.run([fapgen, "synth", "--pw", pw_path, "--timing", timing_path, "-o", whole,
-                        "--name", "live.fap"], check=True, stderr=subprocess.DEVNULL)
-        with open(whole, "rb") as f:
+        whole = os.path.join(work, "whole.txt")
+        with open(whole, "w", encoding="utf-8") as f:
+            f.write("".join("".join(chunk) for chunk in chunks))
+        whole_fap = os.path.join(work, "whole.fap")
+        subprocess.run([fapgen, "synth", "--pw", pw_path, "--timing", whole, "--timing-format",
+                        timing_format, "-o", whole_fap, "--name", "live.fap"], check=True,
+                       stderr=subprocess.DEVNULL)
+        with open(whole_fap, "rb") as f:
             expected = f.read()
     process = subprocess.Popen(
-        [fapgen, "synth", "--pw", pw_path, "--timing", "-", "--timing-format", "audacity",
+        [fapgen, "synth", "--pw", pw_path, "--timing", "-", "--timing-format", timing_format,
          "--live", "--name", "live.fap"],
         stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.DEVNULL)
     out = b""
@@ -236,7 +249,7 @@ def memory(time_program, fapgen, pw_path, timing_path, short_minutes, long_minut
 
 def main():
     if len(sys.argv) >= 5 and sys.argv[1] == "live":
-        live(*sys.argv[2:5])
+        live(*sys.argv[2:6])
     elif len(sys.argv) >= 5 and sys.argv[1] == "late-error":
         late_error(*sys.argv[2:5])
     elif len(sys.argv) >= 8 and sys.argv[1] == "memory":

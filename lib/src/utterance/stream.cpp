@@ -63,7 +63,9 @@ struct UtteranceStream::Impl {
     // Read as it comes.
     std::unique_ptr<PrefixedBuffer> timing_buffer;
     std::unique_ptr<std::istream> timing_stream;
-    std::unique_ptr<AudacityReader> reader;
+    std::unique_ptr<AudacityReader> audacity;
+    std::unique_ptr<HtkReader> htk;
+    std::string format; // of the timing read a segment at a time
     std::optional<TimingChecker> checker;
     std::unique_ptr<AnnotationReader> annotation;
     std::optional<SyllableClock> clock;
@@ -97,7 +99,7 @@ struct UtteranceStream::Impl {
     std::optional<TimedSegment> pull() {
         std::optional<TimedSegment> s;
         try {
-            s = reader->next();
+            s = audacity ? audacity->next() : htk->next();
             if (s) checker->check(*s);
         } catch (const Error&) {
             reader_failed = true; // a malformed timing, not a pairing to try otherwise
@@ -112,12 +114,12 @@ struct UtteranceStream::Impl {
     // load_utterance reads it.
     Utterance fall_back(ProsodicWord first) {
         Timing timing;
-        timing.format = "audacity";
-        timing.level = SegmentLevel::syllable;
+        timing.format = format;
         timing.segments = std::move(first_segments);
         recording = false;
         while (std::optional<TimedSegment> s = pull())
             timing.segments.push_back(std::move(*s));
+        timing.level = htk && htk->phone_level() ? SegmentLevel::phone : SegmentLevel::syllable;
         std::vector<ProsodicWord> words{std::move(first)};
         while (std::optional<ProsodicWord> w = annotation->next()) {
             detail::note_word(*w, input, note_sink());
@@ -159,7 +161,7 @@ struct UtteranceStream::Impl {
         detail::note_word(*word, input, note_sink());
         last_word = word->where;
         UtterancePiece piece;
-        if (words == 0 && reader) {
+        if (words == 0 && (audacity || htk)) {
             recording = true;
             ProsodicWord copy = *word;
             try {
@@ -216,13 +218,20 @@ UtteranceStream::UtteranceStream(const UtteranceInput& input, const ModelSetting
     }
     const TimingFormat& format =
         choose_timing_format(head, input.timing_name, forced, m.note_sink());
+    // UTF-16 (a byte-order mark FF FE or FE FF) is converted whole.
+    const int first = head.empty() ? input.timing->peek() : static_cast<unsigned char>(head[0]);
+    const bool utf16 = first == 0xFF || first == 0xFE;
     m.timing_buffer = std::make_unique<PrefixedBuffer>(std::move(head), input.timing->rdbuf());
     m.timing_stream = std::make_unique<std::istream>(m.timing_buffer.get());
-    if (format.key != "audacity") {
+    if (format.key == "audacity")
+        m.audacity = std::make_unique<AudacityReader>(*m.timing_stream, input.timing_name);
+    else if (format.key == "htk" && !utf16)
+        m.htk = std::make_unique<HtkReader>(*m.timing_stream, input.timing_name);
+    else {
         m.read_whole(*m.timing_stream, std::string(format.key));
         return;
     }
-    m.reader = std::make_unique<AudacityReader>(*m.timing_stream, input.timing_name);
+    m.format = format.key;
     m.checker.emplace(format.unit, input.timing_options);
     m.clock = SyllableClock::from_reader([&m] { return m.pull(); }, input.timing_name);
     m.annotation = std::make_unique<AnnotationReader>(*input.annotation, input.annotation_name,

@@ -131,11 +131,11 @@ Utterance load_utterance(const UtteranceInput& input, const ModelSettings& setti
                          const DiagnosticSink& notes = {});
 
 // An utterance read one PW at a time. The annotation is read a line at a time; the timing,
-// when it is a syllable-level Audacity label track, a segment at a time, so that each PW
-// comes out as soon as its last syllable's segment has arrived; other timing formats, and a
-// label track whose first PW's labels are not its syllables (phones, to be grouped), are read
-// whole first (load_utterance). Errors are raised as load_utterance raises them, each before
-// the PW it concerns is given out.
+// when it is a syllable-level Audacity or HTK label file, a segment at a time, so that each PW
+// comes out as soon as its last syllable's segment has arrived (HTK in UTF-8 only);
+// other timing formats, and labels whose first PW's labels are not its syllables (phones, to
+// be grouped), are read whole first (load_utterance). Errors are raised as load_utterance raises
+// them, each before the PW it concerns is given out.
 struct UtterancePiece {
     TimedWord word;
     std::vector<Timed<Phone>> phones; // of the PW's syllables, in time order

@@ -51,6 +51,21 @@ Timing read_flite(std::istream& in, const std::string& file_name, const TimingOp
 
 bool detect_htk(std::string_view head);
 Timing read_htk(std::istream& in, const std::string& file_name, const TimingOptions& options);
+// HTK labels a line at a time (UTF-8; a byte-order mark is dropped), without the plausibility
+// checks; read_htk reads through it. phone_level(): some label so far was full-context.
+class HtkReader {
+public:
+    HtkReader(std::istream& in, std::string file_name);
+    std::optional<TimedSegment> next();
+    bool phone_level() const { return phone_level_; }
+
+private:
+    std::istream& in_;
+    std::string file_name_;
+    std::string line_, last_line_;
+    std::size_t line_number_ = 0, segments_ = 0;
+    bool phone_level_ = false;
+};
 
 bool detect_pho(std::string_view head);
 Timing read_pho(std::istream& in, const std::string& file_name, const TimingOptions& options);
