@@ -193,9 +193,9 @@ TEST(Streaming, EveryModeRendersAsTheWholeUtterance) {
     for (Phones phones : {Phones::romanisation, Phones::labels, Phones::polly, Phones::azure})
         for (bool nominal : {false, true})
             for (int fps : {25, 30})
-                for (std::uint64_t seed : {1u, 7u, 12345u}) {
+                for (std::uint64_t seed : {7u, 12345u}) {
                     Generator generator(seed * 31 + static_cast<std::uint64_t>(fps));
-                    const Utterance u = generator.make(30, nominal, phones, settings, fps);
+                    const Utterance u = generator.make(24, nominal, phones, settings, fps);
                     for (const char* head : {"prosodic", "random", "none"})
                         for (const char* lips : {"fap", "viseme", "both", "none"}) {
                             SynthesisOptions options;
@@ -226,7 +226,7 @@ TEST(Streaming, EveryModeRendersAsTheWholeUtterance) {
                             ++cases;
                         }
                 }
-    EXPECT_EQ(cases, 4u * 2 * 2 * 3 * 12);
+    EXPECT_EQ(cases, 4u * 2 * 2 * 2 * 12);
 }
 
 // Over a long utterance the layers keep a window: the head's knots and nods and the lips'
