@@ -6,7 +6,9 @@
 #include "fapgen/synth/timing_input.hpp"
 #include "input.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fmt/format.h>
 
 namespace fapgen::cli {
@@ -77,6 +79,46 @@ Utterance read_utterance(const UtteranceOptions& o, Language language,
     }
     return load_utterance(input, settings,
                           [](const Diagnostic& d) { fmt::print(stderr, "{}\n", d); });
+}
+
+UtteranceSource::UtteranceSource(const UtteranceOptions& o, Language language,
+                                 const ModelSettings& settings, int fps,
+                                 const DiagnosticSink& notes) {
+    UtteranceInput input;
+    input.fps = fps;
+    input.language = language;
+    input.reading_notes = o.verbose;
+    input.timing_options.tier = o.tier;
+    if (o.timing_format != "auto") input.timing_format = o.timing_format;
+    if (!o.timing_path.empty()) {
+        timing_.emplace(o.timing_path);
+        input.timing = &timing_->stream();
+        input.timing_name = timing_->display_name();
+    }
+    if (!o.pw_path.empty()) {
+        pw_.emplace(o.pw_path);
+        input.annotation = &pw_->stream();
+        input.annotation_name = pw_->display_name();
+    }
+    const std::string& followed = !o.pw_path.empty() ? o.pw_path : o.timing_path;
+    std::error_code ec;
+    if (followed != "-" && std::filesystem::is_regular_file(followed, ec))
+        if (const auto size = std::filesystem::file_size(followed, ec); !ec && size > 0)
+            size_ = size;
+    stream_ = std::make_unique<UtteranceStream>(input, settings, [notes](const Diagnostic& d) {
+        if (notes)
+            notes(d);
+        else
+            fmt::print(stderr, "{}\n", d);
+    });
+}
+
+std::optional<double> UtteranceSource::share_read() {
+    if (!size_) return std::nullopt;
+    std::istream& in = pw_ ? pw_->stream() : timing_->stream();
+    const std::streamoff at = in.tellg();
+    if (at < 0) return std::nullopt;
+    return std::min(1.0, static_cast<double>(at) / static_cast<double>(*size_));
 }
 
 // Usage checks shared by synth and analyze; returns an exit status on trouble.

@@ -4,8 +4,10 @@
 
 #include "fapgen/synth/model.hpp"
 #include "fapgen/synth/utterance.hpp"
+#include "input.hpp"
 #include "options.hpp"
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -44,6 +46,24 @@ synth::Utterance read_utterance(const UtteranceOptions& o, synth::Language langu
 // A stream's frame rate as the whole number of frames per second its utterance is timed at;
 // throws fapgen::Error ("fractional-fps") at the stream's header otherwise.
 int utterance_fps(double frame_rate, const std::string& stream_name);
+
+// The utterance of the options read one PW at a time (synth): the open files and the stream.
+class UtteranceSource {
+public:
+    // Notes (the timing format detected, readings) go to `notes`, or to stderr without one.
+    UtteranceSource(const UtteranceOptions& o, synth::Language language,
+                    const synth::ModelSettings& settings, int fps,
+                    const DiagnosticSink& notes = {});
+    synth::UtteranceStream& stream() { return *stream_; }
+    // The share of the annotation read so far (of the timing, without one), 0 to 1, when it
+    // is a regular file; for progress lines.
+    std::optional<double> share_read();
+
+private:
+    std::optional<InputFile> timing_, pw_;
+    std::optional<std::uint64_t> size_; // of the file share_read() follows
+    std::unique_ptr<synth::UtteranceStream> stream_;
+};
 
 // Usage checks shared by the commands that read an utterance; returns an exit status on
 // trouble.
