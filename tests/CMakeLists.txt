@@ -12,6 +12,7 @@ fapgen_target_defaults(fapgen_test_support)
 
 add_subdirectory(fap)
 add_subdirectory(synth)
+add_subdirectory(batch)
 add_subdirectory(bench)
 add_subdirectory(cli)
 add_subdirectory(timing)
