@@ -6,6 +6,7 @@ add_executable(fapgen
   progress.cpp
   fap_commands.cpp
   synth_commands.cpp
+  synth_job.cpp
   plot_command.cpp
   preview_command.cpp)
 target_link_libraries(fapgen PRIVATE fapgen::fap fapgen::synth Boost::program_options)

@@ -15,6 +15,7 @@
 #include "input.hpp"
 #include "options.hpp"
 #include "progress.hpp"
+#include "synth_job.hpp"
 #include "utterance_options.hpp"
 
 #include <charconv>
@@ -115,47 +116,18 @@ int run_synth_command(const std::vector<std::string>& args) {
         print_usage_error(cl.command, fmt::format("--fps: expected 1 to 1000, found {}", fps));
         return kExitTrouble;
     }
+    SynthJob job;
+    job.input = uo;
+    job.language = *language;
+    job.output = out_path;
+    job.stream_name = stream_name;
+    job.fps = fps;
+    job.seed = seed;
+    job.layers = layers;
+    job.strict = strict;
+    job.quiet = quiet;
     try {
-        // Started before the input is read, so that a run that is quick as a whole never shows
-        // a line; frames are counted once the face knows how many it renders.
-        Progress progress(out_path == "-" ? "<stdout>" : out_path, std::nullopt,
-                          ProgressUnit::frames, quiet);
-        ModelSettings settings = load_settings(uo.model_path);
-        Utterance utterance = read_utterance(uo, *language, settings, fps);
-        SynthesisOptions options;
-        options.fps = fps;
-        options.seed = seed.value_or(settings.seed);
-        options.layers = layers;
-        options.strict = strict;
-        Face face(utterance, settings, options, [&](const Diagnostic& d) {
-            Diagnostic shown = d;
-            if (shown.where.file.empty()) shown.where.file = uo.pw_path;
-            progress.clear();
-            fmt::print(stderr, "{}\n", shown);
-        });
-
-        fap::Header header;
-        header.name = !stream_name.empty() ? fap::compatible_name(stream_name)
-                      : out_path == "-"    ? "fapgen.fap"
-                                           : std::filesystem::path(out_path).filename().string();
-        header.frame_rate = fps;
-        header.frame_count = face.frame_count();
-        fap::OutputFile output(out_path);
-        // Visemes (and expressions) stay in the stream, in the layout of the players that show
-        // them (docs/lips.md, "Visemes").
-        fap::WriteOptions write_options;
-        write_options.keep_high_level =
-            face.channels().writes(fap::kVisemeFap) || face.channels().writes(fap::kExpressionFap);
-        fap::Writer writer(output.stream(), header, write_options);
-        progress.set_total(static_cast<std::uint64_t>(face.frame_count()));
-        std::uint64_t rendered = 0;
-        face.render([&](const fap::Frame& f) {
-            writer.write(f);
-            progress.update(++rendered);
-        });
-        progress.finish();
-        writer.finish();
-        output.commit();
+        synthesize(job, [](const Diagnostic& d) { fmt::print(stderr, "{}\n", d); });
     } catch (const Error& e) {
         fmt::print(stderr, "{}\n", e.diagnostic());
         return kExitFailed;

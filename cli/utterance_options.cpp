@@ -57,7 +57,7 @@ std::optional<Language> parse_language(std::string_view command, const std::stri
 
 // Reads and times the whole utterance: every input error is raised here, before any output.
 Utterance read_utterance(const UtteranceOptions& o, Language language,
-                         const ModelSettings& settings, int fps) {
+                         const ModelSettings& settings, int fps, const DiagnosticSink& notes) {
     std::optional<InputFile> timing_input, pw_input;
     UtteranceInput input;
     input.fps = fps;
@@ -75,6 +75,7 @@ Utterance read_utterance(const UtteranceOptions& o, Language language,
         input.annotation = &pw_input->stream();
         input.annotation_name = pw_input->display_name();
     }
+    if (notes) return load_utterance(input, settings, notes);
     return load_utterance(input, settings,
                           [](const Diagnostic& d) { fmt::print(stderr, "{}\n", d); });
 }

@@ -38,8 +38,10 @@ synth::ModelSettings load_settings(const std::string& path);
 std::optional<synth::Language> parse_language(std::string_view command, const std::string& text);
 
 // Reads and times the whole utterance: every input error is raised here, before any output.
+// Warnings and notes go to `notes`, or to standard error when it is empty.
 synth::Utterance read_utterance(const UtteranceOptions& o, synth::Language language,
-                                const synth::ModelSettings& settings, int fps);
+                                const synth::ModelSettings& settings, int fps,
+                                const DiagnosticSink& notes = {});
 
 // A stream's frame rate as the whole number of frames per second its utterance is timed at;
 // throws fapgen::Error ("fractional-fps") at the stream's header otherwise.
