@@ -7,6 +7,7 @@ add_executable(fapgen
   fap_commands.cpp
   synth_commands.cpp
   synth_job.cpp
+  batch_command.cpp
   plot_command.cpp
   preview_command.cpp)
 target_link_libraries(fapgen PRIVATE fapgen::fap fapgen::synth Boost::program_options)

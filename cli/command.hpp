@@ -26,6 +26,7 @@ int run_info(const std::vector<std::string>& args);
 int run_convert(const std::vector<std::string>& args);
 int run_diff(const std::vector<std::string>& args);
 int run_synth(const std::vector<std::string>& args);
+int run_batch(const std::vector<std::string>& args);
 int run_analyze(const std::vector<std::string>& args);
 int run_model(const std::vector<std::string>& args);
 int run_plot(const std::vector<std::string>& args);

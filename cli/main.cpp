@@ -11,8 +11,10 @@
 namespace fapgen::cli {
 namespace {
 
-constexpr std::array<Command, 9> kCommands{{
+constexpr std::array<Command, 10> kCommands{{
     {"synth", "write a .fap stream from a prosodic-word annotation and its timing", run_synth},
+    {"batch", "synthesise the utterances a manifest lists, on several threads or in shards",
+     run_batch},
     {"analyze", "measure a stream's head nods per prosodic word and its lips per syllable",
      run_analyze},
     {"plot", "draw a stream's head nods, lips and visemes against its utterance as SVG", run_plot},

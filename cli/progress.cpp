@@ -124,20 +124,23 @@ bool colour_allowed(const char* no_color) {
 
 std::string format_progress_line(const ProgressFigures& f, std::size_t width, bool colour) {
     const bool bytes = f.unit == ProgressUnit::bytes;
+    const std::string_view things = f.unit == ProgressUnit::utterances ? "utterances" : "frames";
     const std::uint64_t done = f.total ? std::min(f.done, *f.total) : f.done;
     std::vector<Field> fields;
     if (f.total) {
         const std::uint64_t percent = *f.total == 0 ? 100 : done * 100 / *f.total;
         fields.push_back({fmt::format("{}%", percent), true});
         fields.push_back({bytes ? fmt::format("{}/{} MB", megabytes(done), megabytes(*f.total))
-                                : fmt::format("{}/{} frames", done, *f.total)});
+                                : fmt::format("{}/{} {}", done, *f.total, things)});
     } else {
         fields.push_back(
-            {bytes ? fmt::format("{} MB", megabytes(done)) : fmt::format("{} frames", done)});
+            {bytes ? fmt::format("{} MB", megabytes(done)) : fmt::format("{} {}", done, things)});
     }
     if (f.rate && *f.rate > 0) {
         fields.push_back({bytes ? fmt::format("{:.1f} MB/s", *f.rate / kBytesPerMegabyte)
-                                : fmt::format("{} frames/s", compact(*f.rate))});
+                          : f.unit == ProgressUnit::utterances && *f.rate < 10
+                              ? fmt::format("{:.1f} {}/s", *f.rate, things) // long ones: 0.4/s
+                              : fmt::format("{} {}/s", compact(*f.rate), things)});
         if (f.total && done < *f.total)
             fields.push_back({fmt::format(
                 "{} left", duration_text(static_cast<double>(*f.total - done) / *f.rate))});

@@ -14,22 +14,22 @@
 
 namespace fapgen::cli {
 
-enum class ProgressUnit { frames, bytes };
+enum class ProgressUnit { frames, bytes, utterances };
 
 // What a progress line shows at one moment.
 struct ProgressFigures {
     std::string_view label;             // the file name
-    std::uint64_t done = 0;             // frames or bytes so far
+    std::uint64_t done = 0;             // frames, bytes or utterances so far
     std::optional<std::uint64_t> total; // unknown for a pipe
     ProgressUnit unit = ProgressUnit::frames;
     std::optional<double> rate; // per second; nullopt until it can be measured
 };
 
 // The line for these figures, at most `width - 1` columns wide (the last column is left free,
-// where some terminals wrap): label, percent, done/total (frames, or MB for bytes), rate and
-// time left; without a total, done and rate only. Fields are dropped from the right, and the
-// label is shortened from its start, when they do not fit. With `colour`, the label is bold
-// and the percent coloured (SGR escapes, which take no columns).
+// where some terminals wrap): label, percent, done/total (frames or utterances, or MB for
+// bytes), rate and time left; without a total, done and rate only. Fields are dropped from the
+// right, and the label is shortened from its start, when they do not fit. With `colour`, the
+// label is bold and the percent coloured (SGR escapes, which take no columns).
 std::string format_progress_line(const ProgressFigures& figures, std::size_t width, bool colour);
 
 // Columns a text takes on a terminal: one per code point, two for East Asian wide characters.

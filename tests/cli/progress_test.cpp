@@ -42,6 +42,18 @@ TEST(ProgressLine, WithoutTotalDoneAndRateOnly) {
     EXPECT_EQ(format_progress_line(frames, 80, false), "<stdout>  1234 frames  1.8M frames/s");
 }
 
+TEST(ProgressLine, UtterancesOfABatch) {
+    ProgressFigures f{"corpus.txt", 12, 200, ProgressUnit::utterances, 4.0};
+    EXPECT_EQ(format_progress_line(f, 80, false),
+              "corpus.txt  6%  12/200 utterances  4.0 utterances/s  47 s left");
+    f.rate = 0.4;
+    EXPECT_EQ(format_progress_line(f, 80, false),
+              "corpus.txt  6%  12/200 utterances  0.4 utterances/s  7:50 left");
+    f.rate = 1600.0;
+    EXPECT_EQ(format_progress_line(f, 80, false),
+              "corpus.txt  6%  12/200 utterances  2k utterances/s  1 s left");
+}
+
 TEST(ProgressLine, WithoutRateNoTimeLeft) {
     ProgressFigures f{"x.fap", 10, 100, ProgressUnit::frames, std::nullopt};
     EXPECT_EQ(format_progress_line(f, 80, false), "x.fap  10%  10/100 frames");
