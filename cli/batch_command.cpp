@@ -13,9 +13,9 @@
 #include <cstdio>
 #include <deque>
 #include <exception>
+#include <system_error>
 #include <filesystem>
 #include <fmt/format.h>
-#include <iterator>
 #include <mutex>
 #include <sstream>
 #include <thread>

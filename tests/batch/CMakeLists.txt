@@ -6,16 +6,16 @@ gtest_discover_tests(batch_tests TEST_PREFIX batch. DISCOVERY_TIMEOUT 60)
 
 # The command: batch against synth run one utterance at a time, failures, manifest errors,
 # determinism and the progress line (batch_test.py describes each case); the shards under GNU
-# parallel when it is installed (.ci/setup installs it).
+# parallel and the examples of docs/batch.md when it is installed (.ci/setup installs it).
 find_package(Python3 COMPONENTS Interpreter)
 if(NOT Python3_Interpreter_FOUND)
   message(STATUS "python3 not found: the batch command tests are left out")
   return()
 endif()
-set(batch_cases same-as-synth failures manifest-error deterministic progress)
+set(batch_cases singles same-as-synth failures manifest-error deterministic progress)
 find_program(FAPGEN_PARALLEL parallel)
 if(FAPGEN_PARALLEL)
-  list(APPEND batch_cases shards-parallel)
+  list(APPEND batch_cases shards-parallel docs-examples)
 else()
   message(STATUS "GNU parallel not found: the batch shards test is left out")
 endif()
@@ -26,4 +26,11 @@ foreach(case ${batch_cases})
                    ${PROJECT_SOURCE_DIR}/tests/synth/data ${CMAKE_CURRENT_BINARY_DIR}/work/${case}
                    ${case} ${FAPGEN_PARALLEL})
   set_tests_properties(batch.cli.${case} PROPERTIES TIMEOUT 120)
+endforeach()
+# synth's outputs of the corpus, made once for the cases that compare with them.
+set_tests_properties(batch.cli.singles PROPERTIES FIXTURES_SETUP batch-singles)
+foreach(case same-as-synth shards-parallel docs-examples)
+  if(TEST batch.cli.${case})
+    set_tests_properties(batch.cli.${case} PROPERTIES FIXTURES_REQUIRED batch-singles)
+  endif()
 endforeach()

@@ -8,6 +8,9 @@ timing and with nominal timing, its text read in Cantonese and in Mandarin from 
 different seeds, head and lip modes, frame rates and stream names, outputs in folders with
 spaces), in a manifest with comments and blank lines between the utterances, whose relative
 paths are relative to its folder (the commands run elsewhere). CASE:
+  singles          the corpus through `fapgen synth`, one utterance at a time, into
+                   WORK_DIR/../synth-outputs: what the cases below compare with (a CTest
+                   fixture)
   same-as-synth    batch -j 2: every output byte for byte what `fapgen synth` writes for the
                    same options, exit 0, the summary, nothing else left in the output folders
   shards-parallel  the manifest as two shards run by GNU parallel (PARALLEL): the same outputs;
@@ -20,6 +23,9 @@ paths are relative to its folder (the commands run elsewhere). CASE:
   deterministic    the manifest run twice with -j 2 and once with -j 1: the same bytes
   progress         a progress line of utterances on a pseudo-terminal, erased before the
                    summary; none with stderr a pipe or with --quiet
+  docs-examples    docs/batch.md's Slurm job array script (run by bash once per task, as Slurm
+                   would) and its local GNU parallel line (PARALLEL) on a corpus of 40: the
+                   outputs of synth
 """
 import concurrent.futures
 import fcntl
@@ -153,6 +159,30 @@ def run_singles(fapgen, utterances, manifest_folder, single):
         return dict(pool.map(one, utterances))
 
 
+def singles_folder(work):
+    return os.path.join(os.path.dirname(work), "synth-outputs")
+
+
+def case_singles(fapgen, examples, work):
+    make_inputs(examples, os.path.join(work, "inputs"))
+    folder = os.path.join(work, "corpus")
+    _, utterances = make_manifest(folder, examples)
+    single = singles_folder(work)
+    shutil.rmtree(single, ignore_errors=True)
+    run_singles(fapgen, utterances, folder, single)
+    print(f"{UTTERANCES} utterances through fapgen synth into {single}")
+
+
+def load_singles(work, utterances):
+    """synth's outputs of the `singles` case for these utterances."""
+    found = outputs_in(singles_folder(work))
+    missing = [u["output"] for u in utterances if u["output"] not in found]
+    if missing:
+        fail(f"synth's outputs missing from {singles_folder(work)} (run the singles case "
+             f"first): {missing[:5]}")
+    return {u["output"]: found[u["output"]] for u in utterances}
+
+
 def outputs_in(folder):
     found = {}
     for root, _, files in os.walk(os.path.join(folder, "out")):
@@ -195,7 +225,7 @@ def case_same_as_synth(fapgen, examples, work):
     err = p.stderr.decode()
     if f"{UTTERANCES} utterances: {UTTERANCES} written, 0 failed\n" not in err:
         fail(f"batch: no summary in {err[-500:]!r}")
-    expected = run_singles(fapgen, utterances, folder, os.path.join(work, "single"))
+    expected = load_singles(work, utterances)
     expect_same_outputs("batch -j 2", outputs_in(folder), expected)
     print(f"{UTTERANCES} outputs of batch -j 2 equal synth's, one by one")
 
@@ -214,7 +244,7 @@ def case_shards_parallel(fapgen, examples, work, parallel):
         summary = f"{half} utterances: {half} written, 0 failed (shard {k}/2 of {UTTERANCES})"
         if summary not in err:
             fail(f"parallel: expected '{summary}' in {err[-500:]!r}")
-    expected = run_singles(fapgen, utterances, folder, os.path.join(work, "single"))
+    expected = load_singles(work, utterances)
     expect_same_outputs("two shards under parallel", outputs_in(folder), expected)
 
     # A shard alone: every second utterance from the second, comments not counted.
@@ -344,6 +374,10 @@ def case_manifest_error(fapgen, examples, work):
         expect_status(f"batch {args}", p, 2)
         if message not in p.stderr.decode():
             fail(f"batch {args}: expected '{message}', found {p.stderr.decode()!r}")
+    p = batch(fapgen, ["--help"], cwd=work)
+    expect_status("batch --help", p, 0)
+    if not p.stdout.startswith(b"Usage: fapgen batch MANIFEST"):
+        fail(f"batch --help: {p.stdout[:200]!r}")
     print("manifest errors located, nothing run, exit 2; usage errors exit 2")
 
 
@@ -431,6 +465,59 @@ def case_progress(fapgen, examples, work):
           f"or with --quiet")
 
 
+def docs_blocks(path):
+    """The indented code blocks of a Markdown file, without their indent."""
+    blocks, current = [], []
+    with open(path, encoding="utf-8") as f:
+        for line in f.read().split("\n"):
+            if line.startswith("    "):
+                current.append(line[4:])
+            elif current and not line.strip():
+                current.append("")
+            elif current:
+                blocks.append("\n".join(current).strip("\n") + "\n")
+                current = []
+    if current:
+        blocks.append("\n".join(current).strip("\n") + "\n")
+    return blocks
+
+
+def case_docs_examples(fapgen, examples, work, parallel):
+    docs = os.path.join(os.path.dirname(examples), "docs", "batch.md")
+    blocks = docs_blocks(docs)
+    slurm = [b for b in blocks if b.startswith("#!/bin/bash\n#SBATCH")]
+    local = [b for b in blocks if b.startswith("parallel fapgen batch corpus.txt")]
+    if len(slurm) != 1 or len(local) != 1:
+        fail(f"expected one Slurm script and one local parallel line in {docs}")
+    tasks = re.search(r"#SBATCH --array=1-(\d+)", slurm[0])
+    if not tasks:
+        fail("the Slurm script has no --array=1-N")
+    # `fapgen` and `parallel` as the examples name them.
+    bin_dir = os.path.join(work, "bin")
+    os.makedirs(bin_dir)
+    os.symlink(fapgen, os.path.join(bin_dir, "fapgen"))
+    os.symlink(parallel, os.path.join(bin_dir, "parallel"))
+    env = dict(os.environ, PATH=bin_dir + os.pathsep + os.environ.get("PATH", ""))
+    make_inputs(examples, os.path.join(work, "inputs"))
+    count = 40
+    expected = None
+    for name, runs in (("slurm", range(1, int(tasks.group(1)) + 1)), ("parallel", [None])):
+        folder = os.path.join(work, name)
+        _, utterances = make_manifest(folder, examples, count)
+        if expected is None:
+            expected = load_singles(work, utterances)
+        for task in runs:
+            script = slurm[0] if task else local[0]
+            task_env = dict(env, SLURM_ARRAY_TASK_ID=str(task), SLURM_CPUS_PER_TASK="1") \
+                if task else dict(env, PARALLEL="--will-cite")
+            p = subprocess.run(["bash", "-c", script], capture_output=True, cwd=folder,
+                               env=task_env)
+            expect_status(f"{name} example (task {task})", p, 0)
+        expect_same_outputs(f"the {name} example of docs/batch.md", outputs_in(folder), expected)
+    print(f"docs/batch.md: the Slurm array ({tasks.group(1)} tasks) and the local parallel line "
+          f"wrote the {count} outputs of synth")
+
+
 def main():
     if len(sys.argv) not in (6, 7):
         print(__doc__, file=sys.stderr)
@@ -440,7 +527,9 @@ def main():
     shutil.rmtree(work, ignore_errors=True)
     os.makedirs(work)
     work = os.path.abspath(work)
-    if case == "same-as-synth":
+    if case == "singles":
+        case_singles(fapgen, examples, work)
+    elif case == "same-as-synth":
         case_same_as_synth(fapgen, examples, work)
     elif case == "shards-parallel" and len(sys.argv) == 7:
         case_shards_parallel(fapgen, examples, work, sys.argv[6])
@@ -450,12 +539,14 @@ def main():
         case_manifest_error(fapgen, examples, work)
     elif case == "deterministic":
         case_deterministic(fapgen, examples, work)
+    elif case == "docs-examples" and len(sys.argv) == 7:
+        case_docs_examples(fapgen, examples, work, sys.argv[6])
     elif case == "progress":
         case_progress(fapgen, examples, work)
     else:
         print(__doc__, file=sys.stderr)
         sys.exit(2)
-    shutil.rmtree(work)
+    shutil.rmtree(work)  # kept only when a check fails
 
 
 if __name__ == "__main__":
