@@ -374,6 +374,12 @@ def case_manifest_error(fapgen, examples, work):
         expect_status(f"batch {args}", p, 2)
         if message not in p.stderr.decode():
             fail(f"batch {args}: expected '{message}', found {p.stderr.decode()!r}")
+    # A manifest on standard input: its paths are relative to the current folder.
+    p = subprocess.run([fapgen, "batch", "-"], input=f"{pw} - out/stdin.fap\n".encode(),
+                       capture_output=True, cwd=folder)
+    expect_status("batch -", p, 0)
+    if not os.path.exists(os.path.join(folder, "out", "stdin.fap")):
+        fail("batch -: the output is not below the current folder")
     p = batch(fapgen, ["--help"], cwd=work)
     expect_status("batch --help", p, 0)
     if not p.stdout.startswith(b"Usage: fapgen batch MANIFEST"):
