@@ -15,20 +15,14 @@
 #include "input.hpp"
 #include "options.hpp"
 #include "progress.hpp"
+#include "synth_job.hpp"
 #include "utterance_options.hpp"
 
-#include <cerrno>
 #include <charconv>
 #include <cmath>
-#include <cstring>
-#include <ext/stdio_filebuf.h>
-#include <fcntl.h>
 #include <filesystem>
 #include <fmt/format.h>
-#include <fstream>
-#include <functional>
 #include <iostream>
-#include <unistd.h>
 
 namespace fapgen::cli {
 namespace {
@@ -47,98 +41,6 @@ std::string layer_help(const LayerInfo& layer) {
 }
 
 // ------------------------------------------------------------------------------------ synth
-
-// An unnamed temporary file for the frames while their count is unknown: beside `out_path`
-// (so that a full disk shows there), or in the temporary directory for standard output and
-// special files. It is gone when closed, whatever happens.
-int unnamed_temporary(const std::string& out_path) {
-    std::error_code ec;
-    const bool beside = out_path != "-" && (!std::filesystem::exists(out_path, ec) ||
-                                            std::filesystem::is_regular_file(out_path, ec));
-    std::filesystem::path dir = beside ? std::filesystem::path(out_path).parent_path()
-                                       : std::filesystem::temp_directory_path();
-    if (dir.empty()) dir = ".";
-    int fd = ::open(dir.c_str(), O_TMPFILE | O_RDWR, 0600);
-    if (fd >= 0) return fd;
-    std::string pattern = (dir / "fapgen-frames.XXXXXX").string();
-    fd = ::mkstemp(pattern.data());
-    if (fd < 0)
-        throw std::runtime_error(
-            fmt::format("{}: cannot create a temporary file for the frames: {}", out_path,
-                        std::strerror(errno)));
-    ::unlink(pattern.c_str());
-    return fd;
-}
-
-// Synthesis as the PWs arrive (docs/streaming.md): each PW's frames are made as soon as every
-// layer has them final. The header's frame count is known only at the end, so the frames go
-// to an unnamed temporary, and the output (complete or not written at all) gets the header
-// and then the frames, copied in constant memory. --live instead announces kMaxFrameCount
-// ("until the stream ends") and writes and flushes the frames as they are made; frames
-// written before an input error stay written.
-void write_synthesis(UtteranceStream& input, const ModelSettings& settings,
-                     const SynthesisOptions& options, const DiagnosticSink& warnings,
-                     const std::string& out_path, const std::string& name, bool live,
-                     const std::function<void(std::int64_t frames)>& rendered) {
-    Face face = Face::streamed(input.start(), settings, options, warnings);
-    fap::Header header;
-    header.name = name;
-    header.frame_rate = options.fps;
-    header.frame_count = fap::kMaxFrameCount;
-    // Visemes (and expressions) stay in the stream, in the layout of the players that show
-    // them (docs/lips.md, "Visemes").
-    fap::WriteOptions write_options;
-    write_options.keep_high_level =
-        face.channels().writes(fap::kVisemeFap) || face.channels().writes(fap::kExpressionFap);
-    auto synthesize = [&](fap::Writer& writer, bool flush) {
-        std::int64_t made = 0;
-        auto sink = [&](const fap::Frame& f) {
-            writer.write(f);
-            if (rendered) rendered(++made);
-        };
-        std::int64_t written = 0;
-        std::size_t pushed = 0;
-        while (std::optional<UtterancePiece> piece = input.next()) {
-            face.push(piece->word, piece->phones);
-            // Live, every PW's frames at once; otherwise every 64 PWs, which keeps memory
-            // constant and spares the layers most of the work of moving their windows.
-            if (!flush && ++pushed % 64 != 0) continue;
-            std::int64_t now = face.render_ready(sink);
-            if (flush && now > written) writer.flush();
-            written = now;
-        }
-        face.finish(input.end());
-        face.render_ready(sink);
-        writer.finish(face.frame_count());
-    };
-    if (live) {
-        std::ofstream file;
-        std::ostream* out = &std::cout;
-        if (out_path != "-") {
-            file.open(out_path, std::ios::binary | std::ios::trunc);
-            if (!file)
-                throw std::runtime_error(fmt::format("{}: cannot open the output file", out_path));
-            out = &file;
-        }
-        fap::Writer writer(*out, header, write_options);
-        writer.flush();
-        synthesize(writer, true);
-        return;
-    }
-    __gnu_cxx::stdio_filebuf<char> frames(unnamed_temporary(out_path),
-                                          std::ios::in | std::ios::out | std::ios::binary, 1 << 16);
-    std::ostream body(&frames);
-    fap::Writer writer(body, header, write_options);
-    synthesize(writer, false);
-    body.flush();
-    if (!body) throw std::runtime_error(fmt::format("{}: cannot write the frames", out_path));
-    const std::size_t announced = fap::header_line(header).size();
-    header.frame_count = face.frame_count();
-    fap::OutputFile output(out_path);
-    output.stream() << fap::header_line(header);
-    output.append_from(frames.fd(), static_cast<std::int64_t>(announced));
-    output.commit();
-}
 
 int run_synth_command(const std::vector<std::string>& args) {
     CommandLine cl{"synth",
@@ -222,43 +124,19 @@ int run_synth_command(const std::vector<std::string>& args) {
         print_usage_error(cl.command, fmt::format("--fps: expected 1 to 1000, found {}", fps));
         return kExitTrouble;
     }
+    SynthJob job;
+    job.input = uo;
+    job.language = *language;
+    job.output = out_path;
+    job.stream_name = stream_name;
+    job.fps = fps;
+    job.seed = seed;
+    job.layers = layers;
+    job.strict = strict;
+    job.quiet = quiet;
+    job.live = live;
     try {
-        // Started before the input is read, so that a run that is quick as a whole never shows
-        // a line; frames are counted as they are made.
-        Progress progress(out_path == "-" ? "<stdout>" : out_path, std::nullopt,
-                          ProgressUnit::frames, quiet);
-        ModelSettings settings = load_settings(uo.model_path);
-        UtteranceSource source(uo, *language, settings, fps, [&](const Diagnostic& d) {
-            progress.clear();
-            fmt::print(stderr, "{}\n", d);
-        });
-        SynthesisOptions options;
-        options.fps = fps;
-        options.seed = seed.value_or(settings.seed);
-        options.layers = layers;
-        options.strict = strict;
-        auto warnings = [&](const Diagnostic& d) {
-            Diagnostic shown = d;
-            if (shown.where.file.empty()) shown.where.file = uo.pw_path;
-            progress.clear();
-            fmt::print(stderr, "{}\n", shown);
-        };
-        const std::string name = !stream_name.empty() ? fap::compatible_name(stream_name)
-                                 : out_path == "-"
-                                     ? "fapgen.fap"
-                                     : std::filesystem::path(out_path).filename().string();
-        // The frames' total is known only at the end: until then it is estimated from the
-        // share of the input read.
-        auto rendered = [&](std::int64_t frames) {
-            if (frames % 4096 == 0 && progress.enabled())
-                if (auto share = source.share_read(); share && *share > 0)
-                    progress.set_total(static_cast<std::uint64_t>(std::max(
-                        static_cast<double>(frames), static_cast<double>(frames) / *share)));
-            progress.update(static_cast<std::uint64_t>(frames));
-        };
-        write_synthesis(source.stream(), settings, options, warnings, out_path, name, live,
-                        rendered);
-        progress.finish();
+        synthesize(job, [](const Diagnostic& d) { fmt::print(stderr, "{}\n", d); });
     } catch (const Error& e) {
         fmt::print(stderr, "{}\n", e.diagnostic());
         return kExitFailed;
