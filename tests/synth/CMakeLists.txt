@@ -31,8 +31,8 @@ foreach(case ${cli_cases})
 endforeach()
 
 # synth as a stream, from outside: frames out of a pipe fed one PW at a time before its end,
-# and peak memory that does not grow with the input (GNU time measures it; the figure means
-# nothing under the sanitizers).
+# and peak memory for 1 h and 10 h of input within 10 % of each other and under 32 MB (GNU time
+# measures it; the figure means nothing under the sanitizers).
 find_package(Python3 COMPONENTS Interpreter)
 find_program(FAPGEN_GNU_TIME time PATHS /usr/bin NO_DEFAULT_PATH)
 if(NOT Python3_Interpreter_FOUND)
@@ -52,7 +52,7 @@ else()
     add_test(NAME synth.stream.memory
              COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/streaming_cli_test.py
                      memory ${FAPGEN_GNU_TIME} $<TARGET_FILE:fapgen> ${example}.pw ${example}.txt
-                     10 120)
+                     60 600)
     set_tests_properties(synth.stream.memory PROPERTIES LABELS no-sanitizer)
   else()
     message(STATUS "/usr/bin/time (Debian package time) not found: synth.stream.memory is left out")
