@@ -5,12 +5,11 @@
 #   tests/bench/benchmarks.sh [BUILD_DIR]      (default: build)
 #
 #   1. synth of 1 h and 10 h of input (head + lips): frames/s against `cat` of the output to
-#      /dev/null, and peak memory (tests/bench/synth_speed.sh);
+#      /dev/null, peak memory of each and of 10 h against 1 h, and the time to the first frame
+#      out of `synth --live --timing -` fed one PW at a time (tests/bench/synth_speed.sh);
 #   2. validate, info, diff, convert and analyze of the 10 h stream: MB/s against `wc -l` of
 #      the same file, and peak memory;
-#   3. the time to the first frame out of `synth --live --timing -` fed one PW at a time
-#      (when synth has --live);
-#   4. build/tests/bench/fapgen_bench, when Google Benchmark was found.
+#   3. build/tests/bench/fapgen_bench, when Google Benchmark was found.
 # Needs /usr/bin/time (Debian package `time`) and python3.
 set -euo pipefail
 
@@ -31,7 +30,7 @@ export BENCH_WORK
 BENCH_WORK=$(mktemp -d)
 trap 'rm -rf "$BENCH_WORK"' EXIT
 
-echo "== 1. synth (head + lips), baseline: cat of the output to /dev/null"
+echo "== 1. synth (head + lips), baseline: cat of the output to /dev/null; memory; first frame"
 bash "$here/synth_speed.sh" "$fapgen" 1 10
 
 stream=$BENCH_WORK/h10.fap
@@ -73,15 +72,7 @@ measure "fapgen analyze" "$size" "$fapgen" analyze "$stream" --pw "$BENCH_WORK/h
     --timing "$BENCH_WORK/h10.txt" --timing-format audacity
 
 echo
-echo "== 3. first frame out of a pipe fed one PW at a time"
-if "$fapgen" synth --help | grep -q -- '--live'; then
-    python3 "$here/first_frame.py" "$fapgen" "$here/../../examples"
-else
-    echo "(this fapgen has no synth --live: skipped)"
-fi
-
-echo
-echo "== 4. kernels (Google Benchmark)"
+echo "== 3. kernels (Google Benchmark)"
 if [[ -x $build/tests/bench/fapgen_bench ]]; then
     "$build/tests/bench/fapgen_bench" --benchmark_min_time=0.5
 else
