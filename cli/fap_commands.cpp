@@ -520,7 +520,9 @@ int run_diff_command(const std::vector<std::string>& args) {
         CountingInput counted_a(in_a.stream(), progress), counted_b(in_b.stream(), progress);
         fap::Reader ra(counted_a.stream(), in_a.display_name());
         fap::Reader rb(counted_b.stream(), in_b.display_name());
-        diff = fap::compare_streams(ra, rb, *tolerances);
+        // Two regular files are read on two threads (B ahead of the comparison); a pipe
+        // could block for good, and is read in step.
+        diff = fap::compare_streams(ra, rb, *tolerances, size_a && size_b);
         if (!only_specs.empty()) diff->keep_only(*only);
     } catch (const Error& e) {
         if (!quiet) fmt::print(stderr, "{}\n", e.diagnostic());

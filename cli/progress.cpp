@@ -201,6 +201,11 @@ void Progress::tick() {
 }
 
 void Progress::clear() {
+    std::lock_guard lock(mutex_);
+    erase();
+}
+
+void Progress::erase() {
     if (!drawn_) return;
     drawn_ = false;
     std::string bytes = "\r";
@@ -209,7 +214,8 @@ void Progress::clear() {
 }
 
 void Progress::finish() {
-    clear();
+    std::lock_guard lock(mutex_);
+    erase();
     output_.enabled = false;
 }
 

@@ -8,6 +8,7 @@
 #include <functional>
 #include <istream>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -78,7 +79,10 @@ public:
     }
     // Adds `n` to what is done and looks at the clock at once: for callers that call it
     // rarely, such as once per buffer of input.
+    // Safe to call from several threads at once (two inputs read on two threads), with one
+    // another and with clear() and finish(); update() is for one thread alone.
     void advance(std::uint64_t n) {
+        std::lock_guard lock(mutex_);
         done_ += n;
         if (output_.enabled) tick();
     }
@@ -91,7 +95,9 @@ public:
     std::uint64_t done() const { return done_; }
 
 private:
+    std::mutex mutex_; // advance(), clear() and finish()
     void tick();
+    void erase(); // clear() without the lock
 
     std::string label_;
     std::optional<std::uint64_t> total_;

@@ -24,6 +24,9 @@ if(NOT utf8cpp_FOUND)
                       "(apt-get install libutfcpp-dev).")
 endif()
 target_link_libraries(fap PRIVATE $<BUILD_INTERFACE:utf8cpp>)
+# compare_streams may read one of its streams on a second thread (src/compare.cpp).
+find_package(Threads REQUIRED)
+target_link_libraries(fap PRIVATE Threads::Threads)
 fapgen_target_defaults(fap)
 
 if(FAPGEN_INSTALL)

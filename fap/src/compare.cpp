@@ -2,16 +2,104 @@
 
 #include <algorithm>
 #include <cmath>
+#include <condition_variable>
+#include <deque>
+#include <exception>
 #include <fmt/format.h>
+#include <mutex>
+#include <thread>
 
 namespace fapgen::fap {
 namespace {
 
 // Reads a stream frame by frame, giving the frame at any index (empty where the file skips
 // one), for indices that never decrease.
+// A reader's frames read on a thread of their own, a batch at a time, and handed over in
+// order with the reader's error, if any, where the reader raised it: the same frames and the
+// same error at the same call as reading them here. Only for input that cannot block for
+// good (a regular file): the thread is joined when this is destroyed.
+class ReadAhead {
+public:
+    explicit ReadAhead(Reader& reader) : reader_(reader), thread_([this] { run(); }) {}
+    ~ReadAhead() {
+        {
+            std::lock_guard lock(mutex_);
+            stop_ = true;
+        }
+        changed_.notify_all();
+        thread_.join();
+    }
+    ReadAhead(const ReadAhead&) = delete;
+    ReadAhead& operator=(const ReadAhead&) = delete;
+
+    std::optional<Frame> next() {
+        while (taken_ == current_.frames.size()) {
+            if (current_.last) {
+                if (current_.error) std::rethrow_exception(current_.error);
+                return std::nullopt;
+            }
+            std::unique_lock lock(mutex_);
+            changed_.wait(lock, [this] { return !ready_.empty(); });
+            current_ = std::move(ready_.front());
+            ready_.pop_front();
+            taken_ = 0;
+            lock.unlock();
+            changed_.notify_all();
+        }
+        return std::move(current_.frames[taken_++]);
+    }
+
+private:
+    struct Batch {
+        std::vector<Frame> frames;
+        bool last = false;
+        std::exception_ptr error;
+    };
+    static constexpr std::size_t kBatchFrames = 256, kBatches = 4;
+
+    void run() {
+        for (;;) {
+            Batch batch;
+            try {
+                while (batch.frames.size() < kBatchFrames) {
+                    std::optional<Frame> frame = reader_.next();
+                    if (!frame) {
+                        batch.last = true;
+                        break;
+                    }
+                    batch.frames.push_back(std::move(*frame));
+                }
+            } catch (...) {
+                batch.error = std::current_exception();
+                batch.last = true;
+            }
+            const bool last = batch.last;
+            std::unique_lock lock(mutex_);
+            changed_.wait(lock, [this] { return stop_ || ready_.size() < kBatches; });
+            if (stop_) return;
+            ready_.push_back(std::move(batch));
+            lock.unlock();
+            changed_.notify_all();
+            if (last) return;
+        }
+    }
+
+    Reader& reader_;
+    std::mutex mutex_;
+    std::condition_variable changed_;
+    std::deque<Batch> ready_;
+    bool stop_ = false;
+    Batch current_;
+    std::size_t taken_ = 0;
+    std::thread thread_; // last: started once the rest is built
+};
+
 class FrameCursor {
 public:
-    explicit FrameCursor(Reader& reader) : reader_(reader) { advance(); }
+    explicit FrameCursor(Reader& reader, ReadAhead* ahead = nullptr)
+        : reader_(reader), ahead_(ahead) {
+        advance();
+    }
     const Frame& at(std::int64_t index) {
         while (pending_ && pending_->index < index)
             advance();
@@ -25,8 +113,9 @@ public:
     }
 
 private:
-    void advance() { pending_ = reader_.next(); }
+    void advance() { pending_ = ahead_ ? ahead_->next() : reader_.next(); }
     Reader& reader_;
+    ReadAhead* ahead_;
     std::optional<Frame> pending_;
     Frame empty_;
 };
@@ -150,10 +239,13 @@ void StreamComparer::compare(std::int64_t position, const Frame& a, const Frame&
     }
 }
 
-StreamDifference compare_streams(Reader& a, Reader& b, const Tolerances& tolerances) {
+StreamDifference compare_streams(Reader& a, Reader& b, const Tolerances& tolerances,
+                                 bool read_ahead) {
     const Header &ha = a.header(), &hb = b.header();
     StreamComparer comparer(ha, hb, tolerances);
-    FrameCursor ca(a), cb(b);
+    std::optional<ReadAhead> ahead;
+    if (read_ahead) ahead.emplace(b);
+    FrameCursor ca(a), cb(b, ahead ? &*ahead : nullptr);
     const Frame none;
     for (std::int64_t i = 0; i < comparer.positions(); ++i) {
         const std::optional<std::int64_t> j = comparer.b_index(i);

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <fmt/format.h>
 #include <gtest/gtest.h>
+#include <random>
 #include <sstream>
 #include <streambuf>
 
@@ -238,6 +239,49 @@ TEST(CompareStreams, ReadsBothStreamsInStep) {
     EXPECT_EQ(d.of(kPitch).first_beyond, 0);
     EXPECT_LE(ga.largest_lead(), 2); // neither stream is read ahead of the other
     EXPECT_LE(gb.largest_lead(), 2);
+}
+
+// The outcome of a comparison, as a string: every figure of every FAP, or the error's text.
+std::string outcome(const std::string& a, const std::string& b, bool read_ahead) {
+    try {
+        std::istringstream in_a(a), in_b(b);
+        Reader ra(in_a, "a.fap"), rb(in_b, "b.fap");
+        const StreamDifference d = compare_streams(ra, rb, Tolerances::uniform(1), read_ahead);
+        std::string out = fmt::format("{} {}", d.frames_compared, d.equal());
+        for (int fap = 3; fap <= kFapCount; ++fap) {
+            const FapDifference& f = d.of(fap);
+            out +=
+                fmt::format(" {}:{},{},{},{},{},{},{},{}", fap, f.compared, f.max, f.sum_squares,
+                            f.beyond, f.first_beyond, f.mask_only_a, f.mask_only_b, f.first_mask);
+        }
+        return out;
+    } catch (const Error& e) {
+        return std::string("error: ") + e.what();
+    }
+}
+
+TEST(CompareStreams, ReadingBAheadGivesTheSameResultAndTheSameError) {
+    // Streams of 0 to 3,000 frames (a batch of B's reader is 256), equal or not, of other
+    // rates, malformed in A or in B or in both at various frames: the same figures, or the
+    // same error, read in step or with B read ahead on its own thread.
+    std::mt19937 rng(11);
+    for (int trial = 0; trial < 60; ++trial) {
+        const auto frames = static_cast<std::size_t>(rng() % 3000);
+        std::vector<int> va(frames), vb(frames + rng() % 3);
+        for (int& v : va)
+            v = static_cast<int>(rng() % 50);
+        for (std::size_t i = 0; i < vb.size(); ++i)
+            vb[i] = i < va.size() && rng() % 4 != 0 ? va[i] : static_cast<int>(rng() % 50);
+        std::string a = pitch_stream(va), b = pitch_stream(vb, rng() % 5 == 0 ? 10 : 25);
+        const auto spoil = [&](std::string& text) {
+            const std::size_t at = text.find('\n', rng() % text.size());
+            if (at != std::string::npos && at + 1 < text.size()) text.insert(at + 1, "x ");
+        };
+        if (rng() % 3 == 0) spoil(a);
+        if (rng() % 3 == 0) spoil(b);
+        SCOPED_TRACE(trial);
+        EXPECT_EQ(outcome(a, b, true), outcome(a, b, false));
+    }
 }
 
 } // namespace

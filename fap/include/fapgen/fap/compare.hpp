@@ -105,7 +105,11 @@ private:
 };
 
 // Compares two streams from their readers, pulling one frame at a time from each. Reads both to
-// the end, so a malformed tail past the compared range still throws fapgen::Error.
-StreamDifference compare_streams(Reader& a, Reader& b, const Tolerances& tolerances);
+// the end, so a malformed tail past the compared range still throws fapgen::Error. With
+// `read_ahead`, B is read on a second thread, ahead of the comparison, with the same result and
+// the same error: only for inputs that cannot block for good (regular files), and B's reader
+// must not share unsynchronised state with A's (its sink, its stream).
+StreamDifference compare_streams(Reader& a, Reader& b, const Tolerances& tolerances,
+                                 bool read_ahead = false);
 
 } // namespace fapgen::fap
