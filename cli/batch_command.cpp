@@ -13,11 +13,11 @@
 #include <cstdio>
 #include <deque>
 #include <exception>
-#include <system_error>
 #include <filesystem>
 #include <fmt/format.h>
 #include <mutex>
 #include <sstream>
+#include <system_error>
 #include <thread>
 
 namespace fapgen::cli {
