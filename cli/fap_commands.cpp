@@ -507,6 +507,11 @@ int run_diff_command(const std::vector<std::string>& args) {
         print_usage_error(cl.command, "expected two files A and B");
         return kExitTrouble;
     }
+    if (a_path == "-" && b_path == "-") {
+        print_usage_error(cl.command, "expected at most one of A and B to be '-' (standard "
+                                      "input can be read once)");
+        return kExitTrouble;
+    }
     const bool quiet = vm.count("quiet") > 0;
 
     std::optional<fap::StreamDifference> diff;

@@ -88,7 +88,8 @@ int run_preview_command(const std::vector<std::string>& args) {
         std::vector<int> faps(preview_faps().begin(), preview_faps().end());
         for (int fap : plot_faps(default_panel_candidates()))
             faps.push_back(fap);
-        const StreamTracks tracks = read_tracks(reader, faps);
+        // Refused at the first frame past what a page holds, before anything is drawn.
+        const StreamTracks tracks = read_tracks(reader, faps, {}, kPreviewMaxFrames);
         std::optional<UtteranceMarks> marks;
         if (with_utterance) {
             Utterance utterance = read_utterance(uo, *language, settings, fps);

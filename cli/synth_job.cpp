@@ -17,6 +17,7 @@
 #include <iostream>
 #include <mutex>
 #include <unistd.h>
+#include <utility>
 
 namespace fapgen::cli {
 
@@ -100,9 +101,16 @@ void write_synthesis(UtteranceStream& input, const ModelSettings& settings,
                 throw std::runtime_error(fmt::format("{}: cannot open the output file", out_path));
             out = &file;
         }
-        fap::Writer writer(*out, header, write_options);
-        writer.flush();
-        synthesize(writer, true);
+        try {
+            fap::Writer writer(*out, header, write_options);
+            writer.flush();
+            synthesize(writer, true);
+        } catch (const Error&) {
+            throw;
+        } catch (const std::runtime_error& e) { // the writer's: name what it wrote to
+            throw std::runtime_error(
+                fmt::format("{}: {}", out_path == "-" ? "standard output" : out_path, e.what()));
+        }
         return;
     }
     __gnu_cxx::stdio_filebuf<char> frames(unnamed_temporary(out_path),
@@ -124,7 +132,30 @@ void write_synthesis(UtteranceStream& input, const ModelSettings& settings,
 
 } // namespace
 
+namespace {
+
+// --live writes into its output while the input is still being read: an output that is one of
+// the inputs would be destroyed before it is read.
+void refuse_output_among_inputs(const SynthJob& job) {
+    if (!job.live || job.output == "-") return;
+    const std::pair<const char*, const std::string*> inputs[] = {
+        {"--pw", &job.input.pw_path},
+        {"--timing", &job.input.timing_path},
+        {"--model", &job.input.model_path}};
+    for (const auto& [option, path] : inputs) {
+        std::error_code ec;
+        if (path->empty() || *path == "-" || !std::filesystem::equivalent(job.output, *path, ec))
+            continue;
+        throw std::runtime_error(fmt::format("{}: is also the {} input, which --live would "
+                                             "overwrite before reading it",
+                                             job.output, option));
+    }
+}
+
+} // namespace
+
 void synthesize(const SynthJob& job, const DiagnosticSink& warnings) {
+    refuse_output_among_inputs(job);
     // Started before the input is read, so that a run that is quick as a whole never shows
     // a line; frames are counted as they are made.
     Progress progress(job.output == "-" ? "<stdout>" : job.output, std::nullopt,

@@ -564,7 +564,8 @@ struct Reader::Impl {
         if (negative) ++p;
         const char* const digits = p;
         value = 0;
-        while (p < end && static_cast<unsigned>(*p - '0') < 10u) {
+        // At most 16 digits are taken, so that the value cannot overflow; a 16th says "too long".
+        while (p < end && p - digits < 16 && static_cast<unsigned>(*p - '0') < 10u) {
             value = value * 10 + (*p - '0');
             ++p;
         }

@@ -3,7 +3,7 @@ set(fap_cli_cases
     help unknown-command info-text info-json diff-equal diff-values diff-tolerance diff-masks
     diff-only
     diff-frame-count diff-frame-rate diff-trouble diff-json validate-exit-codes validate-target
-    validate-json convert-stdout convert-keeps-old-output convert-targets output-special-files read-errors)
+    validate-json convert-stdout convert-keeps-old-output convert-targets output-special-files read-errors diff-stdin-twice)
 foreach(case ${fap_cli_cases})
   add_test(NAME cli.${case}
            COMMAND ${CMAKE_COMMAND} -DFAPGEN=$<TARGET_FILE:fapgen> -DCASE=${case}

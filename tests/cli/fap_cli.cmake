@@ -337,6 +337,15 @@ elseif(CASE STREQUAL "output-special-files")
   expect_status(2 "-o into a missing folder")
   expect_match(err "no/such/folder/out.fap: cannot create the output file" "missing folder")
 
+elseif(CASE STREQUAL "diff-stdin-twice")
+  # Standard input can be read once: `diff - -` is a usage error, whatever stdin is.
+  mask_line(m 48)
+  file(WRITE ${WORK}/a.fap "2.1 a 25 1\n${m}\n0 100\n")
+  execute_process(COMMAND ${FAPGEN} diff - - INPUT_FILE ${WORK}/a.fap RESULT_VARIABLE status
+                  OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  expect_status(2 "diff - -")
+  expect_match(err "at most one of A and B to be '-'" "diff - -")
+
 elseif(CASE STREQUAL "read-errors")
   # Reading /proc/self/mem from its start fails with EIO: a read error is an error naming the
   # file, never the end of a valid stream.

@@ -496,7 +496,9 @@ TEST(ReaderSpellings, ValuesAndDeviationsFollowTheTokens) {
                                                 "123456789012345",
                                                 "1234567890123456",
                                                 "0000000000000001",
-                                                "-00"};
+                                                "-00",
+                                                "99999999999999999999",
+                                                "-12345678901234567890123"};
     const std::vector<std::string> separators = {" ", "  ", "\t"};
     std::mt19937 rng(7);
     Mask mask;

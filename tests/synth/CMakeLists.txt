@@ -16,7 +16,7 @@ gtest_discover_tests(synth_tests TEST_PREFIX synth. DISCOVERY_TIMEOUT 60)
 
 # The command line: run the built fapgen on small inputs (cli_test.cmake describes each case).
 set(cli_cases example-validates determinism head-none head-random model-roundtrip stdin-timing
-              nominal-timing analyze-example analyze-lips model-errors
+              live-output-is-input nominal-timing analyze-example analyze-lips model-errors
               error-pa-range error-pa-negative error-missing-syllables error-unknown-tone
               error-missing-tone error-count-short error-count-long error-label-mismatch
               error-overlap error-backward error-model-value error-model-gain

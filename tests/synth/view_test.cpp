@@ -72,6 +72,29 @@ TEST(ReadTracks, ReportsProgressEveryFewThousandFramesAndAtTheEnd) {
     EXPECT_EQ(seen, (std::vector<std::int64_t>{4096, 5000}));
 }
 
+TEST(ReadTracks, AFrameFarBeyondTheLimitIsRefusedBeforeAnythingIsKept) {
+    // Three lines announcing 10^9 frames and holding the last: refused at once, not grown to it.
+    std::istringstream in("2.1 t 25 1000000000\n" + mask({48}) + "999999999 5\n");
+    fap::Reader reader(in, "far.fap");
+    const std::vector<int> faps{48};
+    try {
+        read_tracks(reader, faps);
+        FAIL() << "expected too-many-frames";
+    } catch (const Error& e) {
+        EXPECT_EQ(e.diagnostic().code, "too-many-frames");
+        EXPECT_EQ(e.diagnostic().where.file, "far.fap");
+        EXPECT_NE(e.diagnostic().message.find("found frame 999999999"), std::string::npos);
+    }
+    // At the limit, kept; one past it, refused.
+    std::string stream = "2.1 t 25 11\n";
+    for (int k = 0; k < 11; ++k)
+        stream += mask({48}) + std::to_string(k) + " 1\n";
+    std::istringstream ten(stream), eleven(stream);
+    fap::Reader r10(ten, "s.fap"), r11(eleven, "s.fap");
+    EXPECT_THROW(read_tracks(r10, faps, {}, 10), Error);
+    EXPECT_EQ(read_tracks(r11, faps, {}, 11).frames, 11);
+}
+
 // One PW "爸媽" of two syllables, baa1 (stressed) at 400-600 ms and maa4 at 800-1000 ms, the
 // phones b aa m aa; speech ends at 1200 ms. Frames 0-30 at 25 fps.
 Utterance two_syllables() {

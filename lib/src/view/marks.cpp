@@ -5,6 +5,7 @@
 #include "fapgen/synth/view.hpp"
 
 #include <algorithm>
+#include <fmt/format.h>
 
 namespace fapgen::synth {
 
@@ -19,7 +20,7 @@ const FapTrack* StreamTracks::find(int fap) const {
 }
 
 StreamTracks read_tracks(fap::Reader& reader, std::span<const int> faps,
-                         const ReadProgress& progress) {
+                         const ReadProgress& progress, std::int64_t max_frames) {
     StreamTracks out;
     out.header = reader.header();
     bool want_visemes = false, want_expressions = false;
@@ -36,6 +37,13 @@ StreamTracks read_tracks(fap::Reader& reader, std::span<const int> faps,
     while (auto frame = reader.next()) {
         if (progress && ++read % kProgressEvery == 0) progress(read);
         if (frame->index < 0) continue;
+        if (frame->index >= max_frames)
+            throw error_at({reader.file_name(), 0, 0}, "", 1, "too-many-frames",
+                           fmt::format("expected at most {} frames ({:.0f} min at {} fps) to "
+                                       "draw, found frame {}",
+                                       max_frames,
+                                       static_cast<double>(max_frames) / out.header.frame_rate / 60,
+                                       out.header.frame_rate, frame->index));
         const auto k = static_cast<std::size_t>(frame->index);
         // Grown as frames arrive: the header's count alone is no reason to allocate.
         if (frame->index >= out.frames) {

@@ -48,11 +48,17 @@ struct StreamTracks {
 // Called as frames are read, with the number read so far (every few thousand frames).
 using ReadProgress = std::function<void(std::int64_t frames)>;
 
+// The most frames the plot keeps of a stream: 11 hours at 25 fps.
+inline constexpr std::int64_t kViewMaxFrames = 1'000'000;
+
 // Reads every frame of `reader`, keeping the FAPs listed in `faps` (1, 2 or 3..68; repeats
 // and order as given, a repeat kept once). Memory grows with the frames the stream holds,
-// not with its header's count. Throws fapgen::Error on malformed input, as the reader does.
+// not with its header's count, and a frame numbered `max_frames` or beyond is refused
+// ("too-many-frames") before anything is kept for it. Throws fapgen::Error on malformed
+// input, as the reader does.
 StreamTracks read_tracks(fap::Reader& reader, std::span<const int> faps,
-                         const ReadProgress& progress = {});
+                         const ReadProgress& progress = {},
+                         std::int64_t max_frames = kViewMaxFrames);
 
 struct SyllableMark {
     std::string text; // as the annotation writes it, without the stress mark: "zeoi3"
