@@ -1,5 +1,6 @@
 # The synthesis library, a folder per stage (src/utterance, src/layers/*, src/face, src/settings,
-# src/analysis): annotation and timing in, the face as layers, frames out.
+# src/analysis, src/view, src/batch): annotation and timing in, the face as layers, frames out,
+# and the stream measured, drawn and previewed.
 # Sources are globbed so that each timing format, stage or layer added beside the others is built.
 file(GLOB_RECURSE synth_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(synth ${synth_sources})
