@@ -181,7 +181,7 @@ int run_validate_command(const std::vector<std::string>& args) {
     for (const std::string& path : files) {
         Validation v = validate_file(path, *target, quiet);
         const bool valid = v.opened && !v.error && !(strict && v.warnings > 0);
-        if (!v.opened) any_trouble = true;
+        if (!v.opened || (v.error && v.error->code == "read-error")) any_trouble = true;
         if (v.opened && !valid) any_invalid = true;
         if (*format == ReportFormat::json) {
             j.begin_object().key("file").value(v.file);
@@ -221,7 +221,10 @@ int run_validate_command(const std::vector<std::string>& args) {
             }
         if (v.error) fmt::print(stderr, "{}\n", *v.error);
         if (!quiet)
-            fmt::print("{}: {}{}\n", v.file, valid ? "valid" : "invalid",
+            fmt::print("{}: {}{}\n", v.file,
+                       valid                                      ? "valid"
+                       : v.error && v.error->code == "read-error" ? "unreadable"
+                                                                  : "invalid",
                        v.warnings > 0
                            ? fmt::format(" ({} warning{}{})", v.warnings,
                                          v.warnings == 1 ? "" : "s", strict ? ", --strict" : "")
@@ -266,7 +269,7 @@ int run_info_command(const std::vector<std::string>& args) {
         stats = fap::read_statistics(reader);
     } catch (const Error& e) {
         fmt::print(stderr, "{}\n", e.diagnostic());
-        return kExitFailed;
+        return error_exit_status(e);
     }
 
     if (*format == ReportFormat::json) {
@@ -375,7 +378,7 @@ int run_convert_command(const std::vector<std::string>& args) {
         output.commit();
     } catch (const Error& e) {
         fmt::print(stderr, "{}\n", e.diagnostic());
-        return kExitFailed;
+        return error_exit_status(e);
     }
     const std::string& in = input.display_name();
     if (report.version_changed) fmt::print(stderr, "{}: note: version written as 2.1\n", in);

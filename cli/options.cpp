@@ -46,4 +46,8 @@ std::optional<ReportFormat> parse_format(std::string_view command, const std::st
     return std::nullopt;
 }
 
+int error_exit_status(const Error& e) {
+    return e.diagnostic().code == "read-error" ? kExitTrouble : kExitFailed;
+}
+
 } // namespace fapgen::cli

@@ -1,6 +1,8 @@
 // Option parsing shared by the subcommands: --help, usage errors, exit statuses.
 #pragma once
 
+#include "fapgen/fap/diagnostic.hpp"
+
 #include <boost/program_options.hpp>
 #include <optional>
 #include <string>
@@ -27,6 +29,10 @@ struct CommandLine {
 // returns kExitTrouble for bad options; returns nullopt when the command should run.
 std::optional<int> parse_command_line(CommandLine& cl, const std::vector<std::string>& args,
                                       po::variables_map& vm);
+
+// The exit status for an input error: 2 (I/O trouble) when reading failed ("read-error"),
+// else 1 (the input is malformed).
+int error_exit_status(const Error& e);
 
 // `fapgen CMD: message` on stderr.
 void print_usage_error(std::string_view command, std::string_view message);

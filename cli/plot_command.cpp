@@ -212,7 +212,7 @@ int run_plot_command(const std::vector<std::string>& args) {
         output.commit();
     } catch (const Error& e) {
         fmt::print(stderr, "{}\n", e.diagnostic());
-        return kExitFailed;
+        return error_exit_status(e);
     }
     return kExitOk;
 }

@@ -139,7 +139,7 @@ int run_synth_command(const std::vector<std::string>& args) {
         synthesize(job, [](const Diagnostic& d) { fmt::print(stderr, "{}\n", d); });
     } catch (const Error& e) {
         fmt::print(stderr, "{}\n", e.diagnostic());
-        return kExitFailed;
+        return error_exit_status(e);
     }
     return kExitOk;
 }
@@ -569,7 +569,7 @@ int run_analyze_command(const std::vector<std::string>& args) {
                                 settings.gain_au_per_face_height, lip);
     } catch (const Error& e) {
         fmt::print(stderr, "{}\n", e.diagnostic());
-        return kExitFailed;
+        return error_exit_status(e);
     }
     return kExitOk;
 }
@@ -592,7 +592,7 @@ int run_model_command(const std::vector<std::string>& args) {
         std::cout << format_model_file(load_settings(model_path));
     } catch (const Error& e) {
         fmt::print(stderr, "{}\n", e.diagnostic());
-        return kExitFailed;
+        return error_exit_status(e);
     }
     return kExitOk;
 }
