@@ -204,5 +204,43 @@ TEST(Grouping, TimingOfSilencesAloneCarriesNoAnnotation) {
     EXPECT_EQ(e.rfind("s.txt:2:5: error: expected annotated syllables", 0), 0u) << e;
 }
 
+TEST(Grouping, HundredThousandSyllablesNeedNoDeepStack) {
+    // 100,000 syllables of phone-level timing (about 9 hours of speech), the last phone extra:
+    // the search for a grouping runs on a stack of its own, however long the utterance, and
+    // backtracks over all of it to report the extra phone.
+    constexpr std::size_t kSyllables = 100'000;
+    Timing t;
+    t.level = SegmentLevel::phone;
+    std::vector<ExpectedSyllable> expected;
+    Ticks at = 0;
+    for (std::size_t i = 0; i < kSyllables; ++i) {
+        for (const char* label : {"b", "aa1"}) {
+            TimedSegment s;
+            s.time = {at, at + 1000};
+            s.label = label;
+            s.where = {"long.lab", t.segments.size() + 1, 1};
+            t.segments.push_back(s);
+            at += 1000;
+        }
+        expected.push_back({"baa1", ""});
+    }
+    const Timing grouped = group_phones(t, expected, Language::yue);
+    ASSERT_EQ(grouped.segments.size(), kSyllables);
+    EXPECT_EQ(grouped.segments.back().time.end, at);
+    EXPECT_EQ(grouped.segments.back().phones.size(), 2u);
+    TimedSegment extra;
+    extra.time = {at, at + 1000};
+    extra.label = "k";
+    extra.where = {"long.lab", t.segments.size() + 1, 1};
+    t.segments.push_back(extra);
+    try {
+        group_phones(t, expected, Language::yue);
+        FAIL() << "expected grouping-mismatch";
+    } catch (const Error& e) {
+        EXPECT_EQ(e.diagnostic().code, "grouping-mismatch");
+        EXPECT_EQ(e.diagnostic().where.line, 2 * kSyllables + 1);
+    }
+}
+
 } // namespace
 } // namespace fapgen::synth::testing

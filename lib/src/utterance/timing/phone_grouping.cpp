@@ -425,37 +425,64 @@ struct Matcher {
         return p;
     }
 
+    // Whether the phones from `phone` on can be the syllables from `syllable` on, trying each
+    // syllable's candidates longest first and remembering the positions that failed. A
+    // depth-first search on a stack of its own: the utterance's length, 100,000 syllables and
+    // more, never reaches the call stack.
     bool match(std::size_t syllable, std::size_t phone) {
-        phone = skip_silence(phone);
-        if (syllable > furthest_syllable ||
-            (syllable == furthest_syllable && phone > furthest_phone)) {
-            furthest_syllable = syllable;
-            furthest_phone = phone;
+        struct Step {
+            std::size_t syllable, phone;
+            std::vector<const Candidate*> order; // longest first
+            std::size_t next = 0;                // the next candidate to try
+            std::set<std::size_t> tried;         // the lengths tried
+        };
+        std::vector<Step> stack;
+        // Enters a position: 1 when it ends the match, 0 when it fails at once, -1 when its
+        // candidates are to be tried (pushed).
+        auto enter = [&](std::size_t s, std::size_t p) {
+            p = skip_silence(p);
+            if (s > furthest_syllable || (s == furthest_syllable && p > furthest_phone)) {
+                furthest_syllable = s;
+                furthest_phone = p;
+            }
+            if (s == candidates.size()) return p == phones.size() ? 1 : 0;
+            if (failed.contains({s, p})) return 0;
+            Step step{s, p, {}, 0, {}};
+            // Longer sequences first: a phone left over is never a syllable on its own.
+            for (const Candidate& c : candidates[s])
+                step.order.push_back(&c);
+            std::stable_sort(step.order.begin(), step.order.end(),
+                             [](const Candidate* x, const Candidate* y) {
+                                 return x->phones.size() > y->phones.size();
+                             });
+            stack.push_back(std::move(step));
+            return -1;
+        };
+        if (const int entered = enter(syllable, phone); entered >= 0) return entered == 1;
+        while (!stack.empty()) {
+            bool descended = false;
+            while (!descended && stack.back().next < stack.back().order.size()) {
+                Step& step = stack.back();
+                const Candidate* c = step.order[step.next++];
+                const std::size_t n = c->phones.size();
+                if (step.tried.contains(n) || step.phone + n > phones.size()) continue;
+                bool ok = true;
+                for (std::size_t k = 0; k < n && ok; ++k)
+                    ok = !is_silence_label(phones[step.phone + k].label) &&
+                         phone_matches(phones[step.phone + k].label, c->phones[k], c->any_case,
+                                       c->tone);
+                if (!ok) continue;
+                step.tried.insert(n);
+                lengths.resize(step.syllable + 1);
+                lengths[step.syllable] = n;
+                const int entered = enter(step.syllable + 1, step.phone + n); // may push
+                if (entered == 1) return true;
+                descended = entered == -1;
+            }
+            if (descended) continue;
+            failed.insert({stack.back().syllable, stack.back().phone});
+            stack.pop_back();
         }
-        if (syllable == candidates.size()) return phone == phones.size();
-        if (failed.contains({syllable, phone})) return false;
-        std::set<std::size_t> tried;
-        // Longer sequences first: a phone left over is never a syllable on its own.
-        std::vector<const Candidate*> order;
-        for (const Candidate& c : candidates[syllable])
-            order.push_back(&c);
-        std::stable_sort(order.begin(), order.end(), [](const Candidate* a, const Candidate* b) {
-            return a->phones.size() > b->phones.size();
-        });
-        for (const Candidate* c : order) {
-            std::size_t n = c->phones.size();
-            if (tried.contains(n) || phone + n > phones.size()) continue;
-            bool ok = true;
-            for (std::size_t k = 0; k < n && ok; ++k)
-                ok = !is_silence_label(phones[phone + k].label) &&
-                     phone_matches(phones[phone + k].label, c->phones[k], c->any_case, c->tone);
-            if (!ok) continue;
-            tried.insert(n);
-            lengths.resize(syllable + 1);
-            lengths[syllable] = n;
-            if (match(syllable + 1, phone + n)) return true;
-        }
-        failed.insert({syllable, phone});
         return false;
     }
 };
