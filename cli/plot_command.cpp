@@ -197,9 +197,7 @@ int run_plot_command(const std::vector<std::string>& args) {
         std::optional<UtteranceMarks> marks;
         if (with_utterance) {
             const int fps = utterance_fps(tracks.header.frame_rate, stream_input.display_name());
-            const Utterance utterance = read_utterance(uo, *language, settings, fps);
-            marks = mark_utterance(utterance, tracks, FrameClock{fps}, settings,
-                                   [](const Diagnostic& d) { fmt::print(stderr, "{}\n", d); });
+            marks = read_marks(uo, *language, settings, tracks, fps);
         }
         PlotOptions options = plot_options(settings);
         options.panels = have_faps ? panels : default_plot_panels(tracks, marks.has_value());

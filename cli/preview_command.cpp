@@ -92,9 +92,7 @@ int run_preview_command(const std::vector<std::string>& args) {
         const StreamTracks tracks = read_tracks(reader, faps, {}, kPreviewMaxFrames);
         std::optional<UtteranceMarks> marks;
         if (with_utterance) {
-            Utterance utterance = read_utterance(uo, *language, settings, fps);
-            marks = mark_utterance(utterance, tracks, FrameClock{fps}, settings,
-                                   [](const Diagnostic& d) { fmt::print(stderr, "{}\n", d); });
+            marks = read_marks(uo, *language, settings, tracks, fps);
         }
         // The plot `fapgen plot` draws by default, under the face, with the page's cursor.
         PlotOptions plot = plot_options(settings);

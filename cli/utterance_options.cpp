@@ -4,6 +4,7 @@
 #include "fapgen/synth/settings.hpp"
 #include "fapgen/synth/timing.hpp"
 #include "fapgen/synth/timing_input.hpp"
+#include "fapgen/synth/view.hpp"
 #include "input.hpp"
 
 #include <algorithm>
@@ -57,10 +58,11 @@ std::optional<Language> parse_language(std::string_view command, const std::stri
     return std::nullopt;
 }
 
-// Reads and times the whole utterance: every input error is raised here, before any output.
-Utterance read_utterance(const UtteranceOptions& o, Language language,
-                         const ModelSettings& settings, int fps, const DiagnosticSink& notes) {
-    std::optional<InputFile> timing_input, pw_input;
+namespace {
+
+// The input the options name, the files opened into `timing` and `pw`.
+UtteranceInput utterance_input(const UtteranceOptions& o, Language language, int fps,
+                               std::optional<InputFile>& timing, std::optional<InputFile>& pw) {
     UtteranceInput input;
     input.fps = fps;
     input.language = language;
@@ -68,50 +70,50 @@ Utterance read_utterance(const UtteranceOptions& o, Language language,
     input.timing_options.tier = o.tier;
     if (o.timing_format != "auto") input.timing_format = o.timing_format;
     if (!o.timing_path.empty()) {
-        timing_input.emplace(o.timing_path);
-        input.timing = &timing_input->stream();
-        input.timing_name = timing_input->display_name();
+        timing.emplace(o.timing_path);
+        input.timing = &timing->stream();
+        input.timing_name = timing->display_name();
     }
     if (!o.pw_path.empty()) {
-        pw_input.emplace(o.pw_path);
-        input.annotation = &pw_input->stream();
-        input.annotation_name = pw_input->display_name();
+        pw.emplace(o.pw_path);
+        input.annotation = &pw->stream();
+        input.annotation_name = pw->display_name();
     }
-    if (notes) return load_utterance(input, settings, notes);
-    return load_utterance(input, settings,
-                          [](const Diagnostic& d) { fmt::print(stderr, "{}\n", d); });
+    return input;
+}
+
+// `notes`, or standard error without one.
+DiagnosticSink notes_or_stderr(const DiagnosticSink& notes) {
+    if (notes) return notes;
+    return [](const Diagnostic& d) { fmt::print(stderr, "{}\n", d); };
+}
+
+} // namespace
+
+// Reads and times the whole utterance: every input error is raised here, before any output.
+Utterance read_utterance(const UtteranceOptions& o, Language language,
+                         const ModelSettings& settings, int fps, const DiagnosticSink& notes) {
+    std::optional<InputFile> timing_input, pw_input;
+    const UtteranceInput input = utterance_input(o, language, fps, timing_input, pw_input);
+    return load_utterance(input, settings, notes_or_stderr(notes));
+}
+
+UtteranceMarks read_marks(const UtteranceOptions& o, Language language,
+                          const ModelSettings& settings, const StreamTracks& tracks, int fps) {
+    const Utterance utterance = read_utterance(o, language, settings, fps);
+    return mark_utterance(utterance, tracks, FrameClock{fps}, settings, notes_or_stderr({}));
 }
 
 UtteranceSource::UtteranceSource(const UtteranceOptions& o, Language language,
                                  const ModelSettings& settings, int fps,
                                  const DiagnosticSink& notes) {
-    UtteranceInput input;
-    input.fps = fps;
-    input.language = language;
-    input.reading_notes = o.verbose;
-    input.timing_options.tier = o.tier;
-    if (o.timing_format != "auto") input.timing_format = o.timing_format;
-    if (!o.timing_path.empty()) {
-        timing_.emplace(o.timing_path);
-        input.timing = &timing_->stream();
-        input.timing_name = timing_->display_name();
-    }
-    if (!o.pw_path.empty()) {
-        pw_.emplace(o.pw_path);
-        input.annotation = &pw_->stream();
-        input.annotation_name = pw_->display_name();
-    }
+    const UtteranceInput input = utterance_input(o, language, fps, timing_, pw_);
     const std::string& followed = !o.pw_path.empty() ? o.pw_path : o.timing_path;
     std::error_code ec;
     if (followed != "-" && std::filesystem::is_regular_file(followed, ec))
         if (const auto size = std::filesystem::file_size(followed, ec); !ec && size > 0)
             size_ = size;
-    stream_ = std::make_unique<UtteranceStream>(input, settings, [notes](const Diagnostic& d) {
-        if (notes)
-            notes(d);
-        else
-            fmt::print(stderr, "{}\n", d);
-    });
+    stream_ = std::make_unique<UtteranceStream>(input, settings, notes_or_stderr(notes));
 }
 
 std::optional<double> UtteranceSource::share_read() {

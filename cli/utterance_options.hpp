@@ -4,6 +4,7 @@
 
 #include "fapgen/synth/model.hpp"
 #include "fapgen/synth/utterance.hpp"
+#include "fapgen/synth/view.hpp"
 #include "input.hpp"
 #include "options.hpp"
 
@@ -44,6 +45,12 @@ std::optional<synth::Language> parse_language(std::string_view command, const st
 synth::Utterance read_utterance(const UtteranceOptions& o, synth::Language language,
                                 const synth::ModelSettings& settings, int fps,
                                 const DiagnosticSink& notes = {});
+
+// The marks of the utterance the options name over a stream of it at `fps` (plot, preview);
+// throws fapgen::Error as read_utterance does.
+synth::UtteranceMarks read_marks(const UtteranceOptions& o, synth::Language language,
+                                 const synth::ModelSettings& settings,
+                                 const synth::StreamTracks& tracks, int fps);
 
 // A stream's frame rate as the whole number of frames per second its utterance is timed at;
 // throws fapgen::Error ("fractional-fps") at the stream's header otherwise.

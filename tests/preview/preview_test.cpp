@@ -98,7 +98,7 @@ TEST(PreviewHtml, EscapesTitlesAndTextsThatCouldCloseTheScript) {
     EXPECT_EQ(count(page, "</script"), 2u);
     EXPECT_EQ(count(page, "</SCRIPT"), 0u);
     EXPECT_EQ(count(page, "<script"), 2u);
-    EXPECT_NE(page.find("<title>&lt;/script&gt;&lt;script&gt;alert(&#39;x&#39;)&lt;/script&gt; "
+    EXPECT_NE(page.find("<title>&lt;/script&gt;&lt;script&gt;alert(&apos;x&apos;)&lt;/script&gt; "
                         "&amp; &lt;b&gt;</title>"),
               std::string::npos);
     // In the data, '<' is \u003c, which JSON reads back as '<'.

@@ -4,6 +4,7 @@
 
 #include "fapgen/fap/json.hpp"
 #include "fapgen/fap/table.hpp"
+#include "plot_svg.hpp"
 #include "preview_page.hpp"
 
 #include <cmath>
@@ -25,33 +26,6 @@ double seconds(Ticks t) {
 // Seconds rounded to 100 µs: what a page needs, without the float noise of the division.
 double rounded_seconds(Ticks t) {
     return std::round(seconds(t) * 1e4) / 1e4;
-}
-
-std::string html_escape(std::string_view text) {
-    std::string out;
-    out.reserve(text.size());
-    for (char c : text) {
-        switch (c) {
-        case '&':
-            out += "&amp;";
-            break;
-        case '<':
-            out += "&lt;";
-            break;
-        case '>':
-            out += "&gt;";
-            break;
-        case '"':
-            out += "&quot;";
-            break;
-        case '\'':
-            out += "&#39;";
-            break;
-        default:
-            out += c;
-        }
-    }
-    return out;
 }
 
 // JSON inside <script>: no '<' at all, so that neither "</script" nor "<!--" can occur. A '<'
@@ -324,7 +298,7 @@ std::string preview_json(const StreamTracks& tracks, const UtteranceMarks* marks
 std::string preview_html(const StreamTracks& tracks, const UtteranceMarks* marks,
                          const PreviewInput& input) {
     const std::string data = script_safe(preview_json(tracks, marks, input));
-    const std::string title = html_escape(input.title.empty() ? tracks.header.name : input.title);
+    const std::string title = svg::escape(input.title.empty() ? tracks.header.name : input.title);
     std::string audio;
     if (!input.wav.empty())
         audio = R"(<audio id="audio" preload="auto" src="data:audio/wav;base64,)" +
