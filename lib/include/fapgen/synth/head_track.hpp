@@ -28,12 +28,13 @@ struct HeadTrack {
 
 // The track CSV that `fapgen calibrate --dump-track` writes and `--track` reads back:
 //
-//   time,pitch
+//   time,pitch_face_heights
 //   0.000000,0.000000
 //   0.040000,
 //   0.080000,0.012345
 //
-// a header line `time,pitch`, then one row per sample: the time in seconds with six decimals
+// a header line `time,pitch_face_heights` (which tells it from a plain `time,pitch` CSV in
+// degrees), then one row per sample: the time in seconds with six decimals
 // and the pitch in face heights (downward positive) with six decimals, empty for a gap. Lines
 // end in "\n". Writes all of `track` to `out`.
 void write_track_csv(const HeadTrack& track, std::ostream& out);
