@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <fmt/format.h>
 #include <utf8.h>
 
 namespace fapgen::fap::utf8 {
@@ -90,6 +91,47 @@ Sequence decode_first(std::string_view text) {
     if (value < kSmallest[length]) return {value, length, Fault::overlong, 0};
     if (value >= 0xD800 && value <= 0xDFFF) return {value, length, Fault::surrogate, 0};
     return {value, length, Fault::too_large, 0};
+}
+
+std::optional<Invalid> first_invalid(std::string_view text) {
+    const std::size_t at = valid_prefix(text);
+    if (at == text.size()) return std::nullopt;
+    const Sequence s = decode_first(text.substr(at));
+    const auto lead = static_cast<unsigned char>(text[at]);
+    const auto code_point = [](char32_t c) {
+        return fmt::format("U+{:04X}", static_cast<std::uint32_t>(c));
+    };
+    switch (s.fault) {
+    case Fault::none: // not reached: the prefix ends at a fault
+    case Fault::bad_lead:
+        return Invalid{
+            at, fmt::format("expected UTF-8 text, found byte 0x{:02X}{}", lead,
+                            (lead & 0xC0) == 0x80 ? " (a continuation byte without a lead)" : "")};
+    case Fault::truncated:
+        return Invalid{at, fmt::format("expected {} bytes of UTF-8 from byte 0x{:02X}, found the "
+                                       "end of the text",
+                                       s.length, lead)};
+    case Fault::not_continuation:
+        // A sequence cut by a line end is a truncated one, at its lead byte.
+        if (const char cut = text[at + s.fault_offset]; cut == '\n' || cut == '\r')
+            return Invalid{at, fmt::format("expected {} bytes of UTF-8 from byte 0x{:02X}, found "
+                                           "the end of the line",
+                                           s.length, lead)};
+        return Invalid{at + s.fault_offset,
+                       fmt::format("expected a UTF-8 continuation byte, found 0x{:02X}",
+                                   static_cast<unsigned char>(text[at + s.fault_offset]))};
+    case Fault::overlong:
+        return Invalid{at, fmt::format("expected the shortest UTF-8 form, found an overlong "
+                                       "encoding of {}",
+                                       code_point(s.code_point))};
+    case Fault::surrogate:
+        return Invalid{at, fmt::format("expected a Unicode scalar value, found the surrogate {}",
+                                       code_point(s.code_point))};
+    case Fault::too_large:
+        return Invalid{at, fmt::format("expected a code point up to U+10FFFF, found U+{:X}",
+                                       static_cast<std::uint32_t>(s.code_point))};
+    }
+    return std::nullopt;
 }
 
 std::vector<std::string_view> split(std::string_view text) {

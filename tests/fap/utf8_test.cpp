@@ -94,6 +94,28 @@ TEST(Utf8, ValidityAndValidPrefix) {
     EXPECT_EQ(valid_prefix("abc"), 3u);
 }
 
+TEST(Utf8, FirstInvalidSaysWhereAndWhat) {
+    using fap::utf8::first_invalid;
+    EXPECT_FALSE(first_invalid("a\u592a\U0002A6A5").has_value());
+    const auto at = [](std::string_view text) { return first_invalid(text).value(); };
+    EXPECT_EQ(at("ab\xFF").offset, 2u);
+    EXPECT_EQ(at("ab\xFF").message, "expected UTF-8 text, found byte 0xFF");
+    EXPECT_EQ(at("\x80").message,
+              "expected UTF-8 text, found byte 0x80 (a continuation byte without a lead)");
+    // The byte that is not a continuation is at fault...
+    EXPECT_EQ(at("\xE5\xA4z").offset, 2u);
+    EXPECT_EQ(at("\xE5\xA4z").message, "expected a UTF-8 continuation byte, found 0x7A");
+    // ... unless a line ends there: then the sequence is cut, at its lead.
+    EXPECT_EQ(at("x\xE5\xA4\ny").offset, 1u);
+    EXPECT_EQ(at("x\xE5\xA4\ny").message,
+              "expected 3 bytes of UTF-8 from byte 0xE5, found the end of the line");
+    EXPECT_EQ(at("x\xE5").message,
+              "expected 3 bytes of UTF-8 from byte 0xE5, found the end of the text");
+    EXPECT_NE(at("\xC0\xAF").message.find("overlong encoding of U+002F"), std::string::npos);
+    EXPECT_NE(at("\xED\xA0\x80").message.find("surrogate U+D800"), std::string::npos);
+    EXPECT_NE(at("\xF4\x90\x80\x80").message.find("U+110000"), std::string::npos);
+}
+
 TEST(Utf8, SplitKeepsInvalidBytesAlone) {
     std::vector<std::string_view> expected{"a", "\xE5\xA4\xAA", "\xC3\xA9"};
     EXPECT_EQ(split("a\xE5\xA4\xAA\xC3\xA9"), expected);

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cctype>
 #include <fapgen/fap/diagnostic.hpp>
+#include <fapgen/fap/utf8.hpp>
 #include <fmt/format.h>
 #include <functional>
 #include <map>
@@ -122,29 +123,6 @@ std::optional<std::string> nearest(std::string_view name, const std::vector<std:
     if (last.size() >= 3)
         for (const std::string& c : all)
             if (c.substr(c.rfind('.') + 1).find(last) != std::string::npos) return c;
-    return std::nullopt;
-}
-
-// The offset of the first byte that does not start a valid UTF-8 sequence (no overlong forms,
-// surrogates or code points past U+10FFFF), if any.
-std::optional<std::size_t> first_invalid_utf8(std::string_view s) {
-    for (std::size_t i = 0; i < s.size();) {
-        auto b = [&](std::size_t k) { return static_cast<unsigned char>(s[k]); };
-        unsigned char lead = b(i);
-        std::size_t length = lead < 0x80                    ? 1
-                             : lead >= 0xC2 && lead <= 0xDF ? 2
-                             : lead >= 0xE0 && lead <= 0xEF ? 3
-                             : lead >= 0xF0 && lead <= 0xF4 ? 4
-                                                            : 0;
-        if (length == 0 || i + length > s.size()) return i;
-        for (std::size_t k = 1; k < length; ++k)
-            if ((b(i + k) & 0xC0) != 0x80) return i;
-        if (length == 3 && ((lead == 0xE0 && b(i + 1) < 0xA0) || (lead == 0xED && b(i + 1) > 0x9F)))
-            return i;
-        if (length == 4 && ((lead == 0xF0 && b(i + 1) < 0x90) || (lead == 0xF4 && b(i + 1) > 0x8F)))
-            return i;
-        i += length;
-    }
     return std::nullopt;
 }
 
@@ -344,14 +322,11 @@ private:
         Place where = place_of(e.source());
         where.span = 1;
         if (description.find("utf-8") != std::string_view::npos) {
-            // toml++ stops before the bad sequence; the caret goes on its first byte.
-            std::string found = "a byte sequence that is not UTF-8";
-            if (auto offset = first_invalid_utf8(text_)) {
-                where = place_at(*offset);
-                found = fmt::format("a byte (0x{:02X}) that is not part of a valid UTF-8 sequence",
-                                    static_cast<unsigned char>(text_[*offset]));
-            }
-            return error(where, "model-encoding", "expected UTF-8 text, found " + found);
+            // toml++ stops before the bad sequence; the caret goes on the byte at fault.
+            if (auto bad = fap::utf8::first_invalid(text_))
+                return error(place_at(bad->offset), "model-encoding", bad->message);
+            return error(where, "model-encoding",
+                         "expected UTF-8 text, found a byte sequence that is not UTF-8");
         }
         if (description.find("cannot redefine existing") != std::string_view::npos)
             return duplicate(description, where);

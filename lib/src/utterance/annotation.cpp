@@ -137,6 +137,9 @@ struct AnnotationReader::Impl {
             // A byte-order mark (as Windows editors save UTF-8) is not part of the first PW.
             if (line_number == 1 && line.starts_with(fap::utf8::kByteOrderMark))
                 line.erase(0, fap::utf8::kByteOrderMark.size());
+            // The text goes into messages, plots and pages: it must be UTF-8 as it is read.
+            if (auto bad = fap::utf8::first_invalid(line))
+                throw error(line, bad->offset + 1, 1, "bad-utf8", bad->message);
             last_line_size = line.size();
             std::string_view content = line;
             if (auto hash = content.find('#'); hash != std::string_view::npos)

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -44,6 +45,14 @@ Sequence decode_first(std::string_view text);
 // Bytes at the start of `text` that are well-formed UTF-8.
 std::size_t valid_prefix(std::string_view text);
 bool is_valid(std::string_view text);
+
+// The first place where `text` is not well-formed UTF-8: the offset of the byte at fault and
+// what is wrong there, for a located message ("expected UTF-8 text, found byte 0xFF").
+struct Invalid {
+    std::size_t offset = 0;
+    std::string message;
+};
+std::optional<Invalid> first_invalid(std::string_view text);
 
 // Each code point of `text` as its bytes; a byte that does not start a well-formed sequence
 // stands alone.

@@ -58,43 +58,15 @@ std::string code_point_name(char32_t code_point) {
 
 std::vector<DecodedCharacter> decode_utf8(std::string_view text, const SourceLocation& where,
                                           const std::string& source_line) {
-    using fap::utf8::Fault;
     std::vector<DecodedCharacter> characters;
     auto fail = [&](std::size_t offset, std::string message) {
         return error_at({where.file, where.line, where.column + offset}, source_line, 1, "bad-utf8",
                         std::move(message));
     };
+    if (auto bad = fap::utf8::first_invalid(text)) throw fail(bad->offset, bad->message);
     std::size_t i = 0;
     while (i < text.size()) {
         const fap::utf8::Sequence s = fap::utf8::decode_first(text.substr(i));
-        const auto lead = static_cast<unsigned char>(text[i]);
-        switch (s.fault) {
-        case Fault::none:
-            break;
-        case Fault::bad_lead:
-            throw fail(
-                i,
-                fmt::format("expected UTF-8 text, found byte 0x{:02X}{}", lead,
-                            (lead & 0xC0) == 0x80 ? " (a continuation byte without a lead)" : ""));
-        case Fault::truncated:
-            throw fail(i, fmt::format("expected {} bytes of UTF-8 from byte 0x{:02X}, found the "
-                                      "end of the text",
-                                      s.length, lead));
-        case Fault::not_continuation:
-            throw fail(i + s.fault_offset,
-                       fmt::format("expected a UTF-8 continuation byte, found 0x{:02X}",
-                                   static_cast<unsigned char>(text[i + s.fault_offset])));
-        case Fault::overlong:
-            throw fail(i, fmt::format("expected the shortest UTF-8 form, found an overlong "
-                                      "encoding of {}",
-                                      code_point_name(s.code_point)));
-        case Fault::surrogate:
-            throw fail(i, fmt::format("expected a Unicode scalar value, found the surrogate {}",
-                                      code_point_name(s.code_point)));
-        case Fault::too_large:
-            throw fail(i, fmt::format("expected a code point up to U+10FFFF, found U+{:X}",
-                                      static_cast<std::uint32_t>(s.code_point)));
-        }
         characters.push_back({s.code_point, where.column + i, s.length});
         i += s.length;
     }
