@@ -31,6 +31,32 @@ if(EXISTS ${FAPGEN_CORPUS_DIR})
   endforeach()
 endif()
 
+# The bad-input suite: malformed inputs of every other format (annotation, each timing format,
+# model file, manifest, command lines), one CTest per case, each run through the program that
+# reads it and checked for its exit status, location and message, and for no output written
+# (run_input_case.cmake says how a case's NAME.expect reads). Files starting with '_' are the
+# good inputs the cases need beside them; `cases.run` is a folder's default command line.
+set(fapgen_speak_file "")
+if(TARGET fapgen-speak)
+  set(fapgen_speak_file $<TARGET_FILE:fapgen-speak>)
+endif()
+file(GLOB input_cases CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/inputs/*/*)
+foreach(case ${input_cases})
+  get_filename_component(file_name ${case} NAME)
+  if(file_name MATCHES "[.]expect$" OR file_name STREQUAL "cases.run" OR file_name MATCHES "^_")
+    continue()
+  endif()
+  string(REGEX REPLACE "[.][^.]*$" "" stem ${file_name})
+  get_filename_component(dir ${case} DIRECTORY)
+  get_filename_component(kind ${dir} NAME)
+  add_test(NAME conformance.input.${kind}.${stem}
+           COMMAND ${CMAKE_COMMAND} -DFAPGEN=$<TARGET_FILE:fapgen> -DSPEAK=${fapgen_speak_file}
+                   -DCASE=${case} -DEXPECT=${dir}/${stem}.expect
+                   -DEXAMPLES=${PROJECT_SOURCE_DIR}/examples
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/work/input-${kind}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/run_input_case.cmake)
+endforeach()
+
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/synth/CMakeLists.txt)
   add_subdirectory(synth)
 endif()
