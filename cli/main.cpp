@@ -1,7 +1,10 @@
 // fapgen: MPEG-4 FAP streams from TTS timing, and tools to check and compare them.
 #include "command.hpp"
+#include "fapgen/fap/output.hpp"
 
 #include <array>
+#include <cerrno>
+#include <csignal>
 #include <cstdio>
 #include <exception>
 #include <fmt/format.h>
@@ -43,6 +46,8 @@ std::span<const Command> command_table() {
 
 int main(int argc, char** argv) {
     using namespace fapgen::cli;
+    // Before any thread: a signal removes the temporaries and ends the run (docs/output.md).
+    fapgen::fap::install_signal_cleanup();
     std::vector<std::string> args(argv + 1, argv + argc);
     if (args.empty()) {
         print_help();
@@ -64,10 +69,13 @@ int main(int argc, char** argv) {
             const int status = c.run(args);
             // Reports go through C's stdout; a full disk or closed pipe shows only here.
             if (std::fflush(stdout) != 0 || std::ferror(stdout)) {
+                if (errno == EPIPE) fapgen::fap::end_by_signal(SIGPIPE); // quietly, as SIGPIPE
                 fmt::print(stderr, "fapgen {}: cannot write to standard output\n", name);
                 return kExitTrouble;
             }
             return status;
+        } catch (const fapgen::fap::BrokenPipe&) { // nobody reads the output any more
+            fapgen::fap::end_by_signal(SIGPIPE);
         } catch (const std::exception& e) {
             fmt::print(stderr, "fapgen {}: {}\n", name, e.what());
             return kExitTrouble;

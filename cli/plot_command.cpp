@@ -10,11 +10,13 @@
 #include "utterance_options.hpp"
 
 #include <array>
+#include <cerrno>
 #include <cmath>
+#include <csignal>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fmt/format.h>
-#include <fstream>
 #include <iterator>
 #include <optional>
 #include <spawn.h>
@@ -58,56 +60,56 @@ std::optional<fs::path> find_renderer() {
     }
 }
 
-// A private folder in the temporary directory, removed with everything in it.
-class TemporaryFolder {
-public:
-    TemporaryFolder() {
-        std::string pattern = (fs::temp_directory_path() / "fapgen-plot-XXXXXX").string();
-        if (!::mkdtemp(pattern.data()))
-            throw std::runtime_error("cannot create a temporary folder in " +
-                                     fs::temp_directory_path().string());
-        path_ = pattern;
-    }
-    ~TemporaryFolder() {
-        std::error_code ignored;
-        fs::remove_all(path_, ignored);
-    }
-    TemporaryFolder(const TemporaryFolder&) = delete;
-    TemporaryFolder& operator=(const TemporaryFolder&) = delete;
-    const fs::path& path() const { return path_; }
-
-private:
-    fs::path path_;
-};
-
-// The SVG rendered as PNG by rsvg-convert; throws std::runtime_error when it fails.
+// The SVG rendered as PNG by rsvg-convert, which reads it on its standard input and writes the
+// PNG on its standard output, both unnamed temporaries: nothing to leave behind, however the run
+// ends. Throws std::runtime_error when it fails.
 std::string render_png(const fs::path& renderer, const std::string& svg) {
-    TemporaryFolder folder;
-    const fs::path in = folder.path() / "plot.svg", out = folder.path() / "plot.png";
-    {
-        std::ofstream file(in, std::ios::binary);
-        file << svg;
-        if (!file.flush()) throw std::runtime_error("cannot write " + in.string());
-    }
-    std::vector<std::string> args{renderer.string(), "--format",   "png",
-                                  "--output",        out.string(), in.string()};
+    const std::string name = renderer.string();
+    fap::Spool in(name), out(name);
+    in.stream() << svg;
+    in.flush();
+    if (::lseek(in.fd(), 0, SEEK_SET) != 0)
+        throw std::runtime_error(fmt::format("cannot give the picture to {}", name));
+    std::vector<std::string> args{name, "--format", "png"};
     std::vector<char*> argv;
     for (std::string& a : args)
         argv.push_back(a.data());
     argv.push_back(nullptr);
+    posix_spawn_file_actions_t actions;
+    ::posix_spawn_file_actions_init(&actions);
+    ::posix_spawn_file_actions_adddup2(&actions, in.fd(), STDIN_FILENO);
+    ::posix_spawn_file_actions_adddup2(&actions, out.fd(), STDOUT_FILENO);
+    // The renderer starts with the signal mask fapgen was started with, so that it can be
+    // interrupted as usual (fapgen blocks the signals it waits for, docs/output.md).
+    posix_spawnattr_t attributes;
+    ::posix_spawnattr_init(&attributes);
+    ::posix_spawnattr_setsigmask(&attributes,
+                                 static_cast<const sigset_t*>(fap::original_signal_mask()));
+    ::posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETSIGMASK);
     pid_t pid = 0;
-    if (const int e = ::posix_spawn(&pid, renderer.c_str(), nullptr, nullptr, argv.data(), environ))
-        throw std::runtime_error(
-            fmt::format("cannot run {}: {}", renderer.string(), std::strerror(e)));
+    const int e =
+        ::posix_spawn(&pid, renderer.c_str(), &actions, &attributes, argv.data(), environ);
+    ::posix_spawn_file_actions_destroy(&actions);
+    ::posix_spawnattr_destroy(&attributes);
+    if (e != 0) throw std::runtime_error(fmt::format("cannot run {}: {}", name, std::strerror(e)));
     int status = 0;
     while (::waitpid(pid, &status, 0) < 0)
-        if (errno != EINTR) throw std::runtime_error("cannot wait for " + renderer.string());
+        if (errno != EINTR) throw std::runtime_error("cannot wait for " + name);
     if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
-        throw std::runtime_error(
-            fmt::format("{} failed on the picture (status {})", renderer.string(), status));
-    std::ifstream png(out, std::ios::binary);
-    std::string bytes((std::istreambuf_iterator<char>(png)), std::istreambuf_iterator<char>());
-    if (!png && !png.eof()) throw std::runtime_error("cannot read " + out.string());
+        throw std::runtime_error(fmt::format("{} failed on the picture (status {})", name, status));
+    std::string bytes;
+    char block[1 << 16];
+    for (off_t at = 0;;) {
+        const ssize_t n = ::pread(out.fd(), block, sizeof block, at);
+        if (n == 0) break;
+        if (n < 0) {
+            if (errno == EINTR) continue;
+            throw std::runtime_error(
+                fmt::format("cannot read the picture {} made: {}", name, std::strerror(errno)));
+        }
+        bytes.append(block, static_cast<std::size_t>(n));
+        at += n;
+    }
     return bytes;
 }
 

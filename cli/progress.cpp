@@ -1,5 +1,6 @@
 #include "progress.hpp"
 
+#include "fapgen/fap/output.hpp"
 #include "fapgen/fap/utf8.hpp"
 
 #include <algorithm>
@@ -146,6 +147,7 @@ ProgressOutput stderr_progress_output(bool quiet) {
     ProgressOutput out;
     out.enabled = !quiet && isatty(STDERR_FILENO) == 1;
     out.colour = out.enabled && colour_allowed(std::getenv("NO_COLOR"));
+    out.is_stderr = true;
     out.width = [] {
         winsize size{};
         if (ioctl(STDERR_FILENO, TIOCGWINSZ, &size) == 0 && size.ws_col > 0)
@@ -198,6 +200,7 @@ void Progress::tick() {
     bytes += kEraseToEnd;
     output_.write(bytes);
     drawn_ = true;
+    if (output_.is_stderr) fap::set_progress_line_drawn(true);
 }
 
 void Progress::clear() {
@@ -208,6 +211,7 @@ void Progress::clear() {
 void Progress::erase() {
     if (!drawn_) return;
     drawn_ = false;
+    if (output_.is_stderr) fap::set_progress_line_drawn(false);
     std::string bytes = "\r";
     bytes += kEraseToEnd;
     output_.write(bytes);

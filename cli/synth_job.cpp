@@ -15,7 +15,8 @@
 #include <fstream>
 #include <functional>
 #include <iostream>
-#include <mutex>
+#include <memory>
+#include <optional>
 #include <unistd.h>
 #include <utility>
 
@@ -24,32 +25,6 @@ namespace fapgen::cli {
 using namespace fapgen::synth;
 
 namespace {
-
-// fap::OutputFile reads the umask by setting it and putting it back, and the umask belongs to
-// the process: two jobs creating their outputs at once could leave it at 0.
-std::mutex output_creation;
-
-// An unnamed temporary file for the frames while their count is unknown: beside `out_path`
-// (so that a full disk shows there), or in the temporary directory for standard output and
-// special files. It is gone when closed, whatever happens.
-int unnamed_temporary(const std::string& out_path) {
-    std::error_code ec;
-    const bool beside = out_path != "-" && (!std::filesystem::exists(out_path, ec) ||
-                                            std::filesystem::is_regular_file(out_path, ec));
-    std::filesystem::path dir = beside ? std::filesystem::path(out_path).parent_path()
-                                       : std::filesystem::temp_directory_path();
-    if (dir.empty()) dir = ".";
-    int fd = ::open(dir.c_str(), O_TMPFILE | O_RDWR, 0600);
-    if (fd >= 0) return fd;
-    std::string pattern = (dir / "fapgen-frames.XXXXXX").string();
-    fd = ::mkstemp(pattern.data());
-    if (fd < 0)
-        throw std::runtime_error(
-            fmt::format("{}: cannot create a temporary file for the frames: {}", out_path,
-                        std::strerror(errno)));
-    ::unlink(pattern.c_str());
-    return fd;
-}
 
 // Synthesis as the PWs arrive (docs/streaming.md): each PW's frames are made as soon as every
 // layer has them final. The header's frame count is known only at the end, so the frames go
@@ -92,13 +67,25 @@ void write_synthesis(UtteranceStream& input, const ModelSettings& settings,
         face.render_ready(sink);
         writer.finish(face.frame_count());
     };
+    // Checked before anything is read: a read-only file, a directory, a missing directory.
+    const fap::OutputTarget target = fap::resolve_output(out_path);
     if (live) {
+        // Straight into what the path leads to: the file at the end of its links, or the
+        // descriptor /dev/stdout names.
         std::ofstream file;
+        std::unique_ptr<__gnu_cxx::stdio_filebuf<char>> descriptor;
+        std::optional<std::ostream> through;
         std::ostream* out = &std::cout;
-        if (out_path != "-") {
-            file.open(out_path, std::ios::binary | std::ios::trunc);
+        if (target.kind == fap::OutputTarget::Kind::descriptor &&
+            target.descriptor != STDOUT_FILENO) {
+            descriptor = std::make_unique<__gnu_cxx::stdio_filebuf<char>>(
+                ::dup(target.descriptor), std::ios::out | std::ios::binary, 1 << 16);
+            out = &through.emplace(descriptor.get());
+        } else if (target.kind != fap::OutputTarget::Kind::descriptor) {
+            file.open(target.path, std::ios::binary | std::ios::trunc);
             if (!file)
-                throw std::runtime_error(fmt::format("{}: cannot open the output file", out_path));
+                throw std::runtime_error(fmt::format("{}: cannot open the output file: {}",
+                                                     out_path, std::strerror(errno)));
             out = &file;
         }
         try {
@@ -113,18 +100,23 @@ void write_synthesis(UtteranceStream& input, const ModelSettings& settings,
         }
         return;
     }
-    __gnu_cxx::stdio_filebuf<char> frames(unnamed_temporary(out_path),
-                                          std::ios::in | std::ios::out | std::ios::binary, 1 << 16);
-    std::ostream body(&frames);
-    fap::Writer writer(body, header, write_options);
+    // The frames wait in an unnamed temporary: beside the output file (so that a full disk
+    // shows there), or for standard output and devices in the first temporary directory that
+    // takes one, or in memory up to a bound (docs/output.md).
+    std::filesystem::path beside;
+    if (target.kind == fap::OutputTarget::Kind::file) {
+        beside = std::filesystem::path(target.path).parent_path();
+        if (beside.empty()) beside = ".";
+    }
+    fap::Spool frames(out_path == "-" ? std::string("standard output") : out_path, beside);
+    frames.set_write_error(out_path == "-" ? std::string("standard output: cannot write the frames")
+                                           : fmt::format("{}: cannot write the frames", out_path));
+    fap::Writer writer(frames.stream(), header, write_options);
     synthesize(writer, false);
-    body.flush();
-    if (!body) throw std::runtime_error(fmt::format("{}: cannot write the frames", out_path));
+    frames.flush();
     const std::size_t announced = fap::header_line(header).size();
     header.frame_count = face.frame_count();
-    std::unique_lock creating(output_creation);
     fap::OutputFile output(out_path);
-    creating.unlock();
     output.stream() << fap::header_line(header);
     output.append_from(frames.fd(), static_cast<std::int64_t>(announced));
     output.commit();

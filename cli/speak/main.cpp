@@ -4,6 +4,7 @@
 // It links libespeak-ng (GPL-3), so this program is GPL-3 (COPYING-NOTE.md); the fapgen
 // library and the `fapgen` program it uses stay MIT.
 #include "espeak_speech.hpp"
+#include "fapgen/fap/output.hpp"
 #include "fapgen/synth/annotation.hpp"
 #include "fapgen/synth/readings.hpp"
 #include "syllable_timing.hpp"
@@ -134,6 +135,8 @@ int run(const Options& o) {
 
 int main(int argc, char** argv) {
     using namespace fapgen::speak;
+    // A signal removes the WAV's temporary and ends the run by that signal.
+    fapgen::fap::install_signal_cleanup();
     Options o;
     po::options_description options("Options");
     options.add_options()("help,h", "show this help")("version", "show the version")(
