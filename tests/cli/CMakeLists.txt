@@ -35,3 +35,21 @@ foreach(command synth validate)
     set_tests_properties(cli.progress.${command}.${case} PROPERTIES TIMEOUT 120)
   endforeach()
 endforeach()
+
+# What fapgen guarantees about its outputs (docs/output.md): signals and closed pipes leave
+# nothing behind, links are written through, devices and descriptors written into, read-only
+# files and folders refused, full disks reported, standard output without a TMPDIR.
+set(output_cases head progress symlink dangling-symlink symlink-chain dev-stdout dev-full full-disk
+    read-only-file read-only-dir directory no-tmpdir)
+foreach(command synth convert batch)
+  foreach(sig int term hup)
+    list(APPEND output_cases signal-${command}-${sig})
+  endforeach()
+endforeach()
+foreach(case ${output_cases})
+  add_test(NAME cli.output.${case}
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/output_test.py
+                   $<TARGET_FILE:fapgen> ${PROJECT_SOURCE_DIR}/examples
+                   ${CMAKE_CURRENT_BINARY_DIR}/work/output-${case} ${case})
+  set_tests_properties(cli.output.${case} PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77)
+endforeach()
