@@ -42,10 +42,10 @@ struct ProgressOutput {
     using Clock = std::chrono::steady_clock;
     bool enabled = false; // a terminal, and no --quiet
     bool colour = false;
-    bool is_stderr = false; // the process's standard error: a signal erases the line there
     std::function<std::size_t()> width; // columns, asked at each redraw
     std::function<void(std::string_view)> write;
     std::function<Clock::time_point()> now;
+    bool is_stderr = false; // the process's standard error: a signal erases the line there
 };
 
 // Standard error: enabled when it is a terminal and not `quiet`; coloured unless NO_COLOR is

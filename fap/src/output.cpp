@@ -21,6 +21,7 @@
 #include <sys/mman.h>
 #include <sys/stat.h>
 #include <sys/statfs.h>
+#include <system_error>
 #include <thread>
 #include <unistd.h>
 #include <utility>
@@ -131,14 +132,19 @@ void install_signal_cleanup() {
     // The signal thread starts with every waited signal blocked, SIGPIPE included; the other
     // threads block all but SIGPIPE, which they take with forward_broken_pipe.
     ::pthread_sigmask(SIG_BLOCK, &waited, nullptr);
-    std::thread waiter([waited] {
-        int signal = 0;
-        while (::sigwait(&waited, &signal) != 0) {
-        }
-        end_by_signal(signal);
-    });
-    signal_thread = waiter.native_handle();
-    waiter.detach();
+    try {
+        std::thread waiter([waited] {
+            int signal = 0;
+            while (::sigwait(&waited, &signal) != 0) {
+            }
+            end_by_signal(signal);
+        });
+        signal_thread = waiter.native_handle();
+        waiter.detach();
+    } catch (const std::system_error&) { // no thread to be had: the default actions stay
+        ::pthread_sigmask(SIG_SETMASK, &mask_before_install, nullptr);
+        return;
+    }
     struct sigaction pipe_action {};
     pipe_action.sa_handler = forward_broken_pipe;
     ::sigemptyset(&pipe_action.sa_mask);
