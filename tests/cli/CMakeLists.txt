@@ -40,7 +40,7 @@ endforeach()
 # nothing behind, links are written through, devices and descriptors written into, read-only
 # files and folders refused, full disks reported, standard output without a TMPDIR.
 set(output_cases head progress symlink dangling-symlink symlink-chain dev-stdout dev-full full-disk
-    read-only-file read-only-dir directory no-tmpdir)
+    read-only-file read-only-dir directory no-tmpdir memory-spool)
 foreach(command synth convert batch)
   foreach(sig int term hup)
     list(APPEND output_cases signal-${command}-${sig})

@@ -26,6 +26,9 @@ CASE is one of:
   read-only-dir       a 0555 folder is refused (exit 2, named), nothing written in it
   directory           a folder as the output, and a missing folder: exit 2, named
   no-tmpdir           TMPDIR missing or unwritable: convert and synth to standard output work
+  memory-spool        no temporary directory at all ($TMPDIR missing, /tmp and /dev/shm
+                      read-only, in a private mount namespace): the same, the stream kept in
+                      memory (skipped when unshare(1) is refused)
 
 Every case runs as root too (the test machines run it as root): read-only files and folders
 are refused by their permission bits, which root's access(2) ignores.
@@ -538,6 +541,31 @@ def no_tmpdir_case(s):
     print("standard output without a usable TMPDIR works")
 
 
+def memory_spool_case(s):
+    if any(s.work.startswith(d) for d in ("/tmp/", "/dev/shm/")):
+        print("the work folder is under /tmp or /dev/shm, which this case mounts over")
+        sys.exit(SKIP)
+    probe = subprocess.run(["unshare", "-m", "sh", "-c", "mount -t tmpfs -o ro tmpfs /dev/shm"],
+                           stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    if probe.returncode != 0:
+        print(f"no private mount namespace here: {probe.stderr.decode(errors='replace').strip()}")
+        sys.exit(SKIP)
+    stream = make_stream(s.inputs, 3000)
+    pw, txt, _ = make_speech(s.examples, s.inputs, 1)
+    reference = s.run(["synth", "--pw", pw, "--timing", txt, "--timing-format", "audacity"]).stdout
+    converted, synthesized = os.path.join(s.out, "converted"), os.path.join(s.out, "synthesized")
+    script = ('mount -t tmpfs -o ro tmpfs /tmp && mount -t tmpfs -o ro tmpfs /dev/shm && '
+              'export TMPDIR=/nonexistent && "$0" convert "$1" > "$2" && '
+              '"$0" synth --pw "$3" --timing "$4" --timing-format audacity > "$5"')
+    r = subprocess.run(["unshare", "-m", "sh", "-c", script, s.fapgen, stream, converted, pw, txt,
+                        synthesized], stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=s.env)
+    err = r.stderr.decode(errors="replace")
+    check(r.returncode == 0, f"without any temporary directory: exit {r.returncode}: {err}")
+    check(read(converted) == read(stream), "convert without a temporary directory: not the stream")
+    check(read(synthesized) == reference, "synth without a temporary directory: not the stream")
+    print("no temporary directory at all: the streams kept in memory")
+
+
 def main():
     if len(sys.argv) != 5:
         print(__doc__, file=sys.stderr)
@@ -553,7 +581,8 @@ def main():
         cases = {"head": head_case, "progress": progress_case, "dev-stdout": dev_stdout_case,
                  "dev-full": dev_full_case, "full-disk": full_disk_case,
                  "read-only-file": read_only_file_case, "read-only-dir": read_only_dir_case,
-                 "directory": directory_case, "no-tmpdir": no_tmpdir_case}
+                 "directory": directory_case, "no-tmpdir": no_tmpdir_case,
+                 "memory-spool": memory_spool_case}
         if case not in cases:
             print(__doc__, file=sys.stderr)
             sys.exit(2)
