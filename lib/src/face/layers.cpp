@@ -40,4 +40,22 @@ std::vector<LayerChoice> default_layers() {
     return out;
 }
 
+void make_living(std::vector<LayerChoice>& layers, std::span<const LayerInfo* const> chosen) {
+    for (LayerChoice& c : layers)
+        if (!c.layer->living_mode.empty() &&
+            std::find(chosen.begin(), chosen.end(), c.layer) == chosen.end())
+            c.mode = std::string(c.layer->living_mode);
+}
+
+std::uint64_t layer_seed(std::uint64_t seed, std::string_view layer_key) {
+    // FNV-1a of the key, mixed with the seed by SplitMix64's finaliser.
+    std::uint64_t h = 0xcbf29ce484222325u;
+    for (char c : layer_key)
+        h = (h ^ static_cast<unsigned char>(c)) * 0x100000001b3u;
+    std::uint64_t z = seed ^ h;
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9u;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebu;
+    return z ^ (z >> 31);
+}
+
 } // namespace fapgen::synth

@@ -69,7 +69,9 @@ void lips_class_dominance_settings(SettingRows& rows, std::size_t phone_class, s
 // [lips.closure], [lips.labiodental], [lips.pause], [lips.lead], [lips.vowel],
 // [lips.outer_lower_lip]
 void lips_rule_settings(SettingRows& rows);
-void lips_split_settings(SettingRows& rows); // [lips.split]
-void lips_layer_settings(SettingRows& rows); // all of the lips', as LayerInfo::settings
+void lips_split_settings(SettingRows& rows);  // [lips.split]
+void lips_layer_settings(SettingRows& rows);  // all of the lips', as LayerInfo::settings
+void blink_layer_settings(SettingRows& rows); // [blink]
+void brows_layer_settings(SettingRows& rows); // [brows]
 
 } // namespace fapgen::synth::settings

@@ -49,6 +49,8 @@ struct LayerInfo {
     // Appends the rows of the layer's settings section ([KEY] and its tables) to the model
     // file's table (fapgen/synth/settings.hpp); null for a layer without settings.
     void (*settings)(std::vector<SettingInfo>& rows) = nullptr;
+    // The mode --living turns the layer on in; empty: --living leaves it as it is.
+    std::string_view living_mode = {};
 };
 
 // Every registered layer, in order.
@@ -64,5 +66,11 @@ struct LayerChoice {
 };
 // Every layer in its default mode.
 std::vector<LayerChoice> default_layers();
+// --living: every layer of `layers` with a living mode set to it, except those whose mode was
+// chosen explicitly (`chosen`, as `--KEY MODE`), which keep theirs.
+void make_living(std::vector<LayerChoice>& layers, std::span<const LayerInfo* const> chosen);
+// A layer's random numbers: a seed from the synthesis seed and the layer's key, so that turning
+// one layer on or off does not change another's draws.
+std::uint64_t layer_seed(std::uint64_t seed, std::string_view layer_key);
 
 } // namespace fapgen::synth

@@ -3,6 +3,8 @@
 // what it does.
 #pragma once
 
+#include "fapgen/synth/blink/settings.hpp"
+#include "fapgen/synth/brows/settings.hpp"
 #include "fapgen/synth/lips/coarticulation.hpp"
 #include "fapgen/synth/lips/syllable_split.hpp"
 #include "fapgen/synth/timing.hpp"
@@ -107,6 +109,9 @@ struct ModelSettings {
     // are split into parts when the timing has no phones (docs/phone-sets.md).
     lips::LipSettings lips;
     lips::SyllableSplitSettings syllable_split;
+    // The blinks and the brow raises of the living face (docs/face.md).
+    blink::BlinkSettings blink;
+    brows::BrowSettings brows;
 
     bool operator==(const ModelSettings&) const = default;
     const std::string& falling_tones(Language language) const {
