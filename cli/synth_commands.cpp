@@ -40,6 +40,16 @@ std::string layer_help(const LayerInfo& layer) {
     return out;
 }
 
+// --living: the layers it turns on, from the layer table.
+std::string living_help() {
+    std::string out;
+    for (const LayerInfo* layer : layer_table())
+        if (!layer->living_mode.empty())
+            out +=
+                fmt::format("{}--{} {}", out.empty() ? "" : ", ", layer->key, layer->living_mode);
+    return fmt::format("a living face: {} (docs/face.md); a layer's own --KEY MODE wins", out);
+}
+
 // ------------------------------------------------------------------------------------ synth
 
 int run_synth_command(const std::vector<std::string>& args) {
@@ -47,7 +57,7 @@ int run_synth_command(const std::vector<std::string>& args) {
                    "fapgen synth --pw ANNOTATION [--timing TIMING|-] [-o OUT.fap|-] "
                    "[--lang yue|cmn] [--fps N] [--seed N] [--head prosodic|random|none] "
                    "[--lips fap|viseme|both|none] [--model FILE] [--strict] [--tier NAME] "
-                   "[--name NAME] [--live]",
+                   "[--name NAME] [--live] [--living]",
                    "Writes a .fap stream of a face in layers: the lips move with the phones "
                    "(docs/lips.md), and head_pitch (FAP 48) nods once per prosodic word by the "
                    "sine model of Zhang, Wu, Meng and Cai (docs/model.md): Amp and Avg by the "
@@ -62,7 +72,7 @@ int run_synth_command(const std::vector<std::string>& args) {
                    "FILE:LINE:COL and exit with status 1."};
     UtteranceOptions uo;
     std::string out_path = "-", stream_name;
-    bool strict = false, quiet = false, live = false;
+    bool strict = false, quiet = false, live = false, living = false;
     std::vector<std::string> layer_modes;
     for (const LayerInfo* layer : layer_table())
         layer_modes.emplace_back(layer->default_mode);
@@ -84,7 +94,8 @@ int run_synth_command(const std::vector<std::string>& args) {
         "write each PW's frames as soon as they are final, flushed, under a header that "
         "announces the most frames the format allows (1000000000, until the stream ends): "
         "for a player or pipe that reads as the timing comes (docs/streaming.md); frames "
-        "written before an input error stay written");
+        "written before an input error stay written")("living", po::bool_switch(&living),
+                                                      living_help().c_str());
     for (std::size_t i = 0; i < layer_table().size(); ++i) {
         const LayerInfo& layer = *layer_table()[i];
         cl.options.add_options()(
@@ -98,6 +109,7 @@ int run_synth_command(const std::vector<std::string>& args) {
     auto language = parse_language(cl.command, uo.lang);
     if (!language) return kExitTrouble;
     std::vector<LayerChoice> layers;
+    std::vector<const LayerInfo*> chosen; // the layers given as --KEY MODE
     for (std::size_t i = 0; i < layer_table().size(); ++i) {
         const LayerInfo& layer = *layer_table()[i];
         if (!has_mode(layer, layer_modes[i])) {
@@ -106,7 +118,9 @@ int run_synth_command(const std::vector<std::string>& args) {
             return kExitTrouble;
         }
         layers.push_back({&layer, layer_modes[i]});
+        if (!vm[std::string(layer.key)].defaulted()) chosen.push_back(&layer);
     }
+    if (living) make_living(layers, chosen);
     std::optional<std::uint64_t> seed;
     if (!seed_text.empty()) {
         std::uint64_t value = 0;
@@ -374,9 +388,136 @@ void lips_json(JsonWriter& j, const std::vector<TimedWord>& words, const LipAnal
     j.end_object();
 }
 
+// ------------------------------------------------------------------ analyze: blinks and brows
+
+std::string frame_seconds(FrameClock clock, std::int64_t frame) {
+    return fmt::format("{:.3f}", static_cast<double>(clock.time_of(frame)) / kTicksPerSecond);
+}
+
+void print_face_text(const std::vector<TimedWord>& words, const FaceAnalysis& a, FrameClock clock) {
+    if (a.lid_frames > 0) {
+        fmt::print("\nBlinks: {} frames animate FAPs 19-22; {} blinks in {:.2f} min, {:.1f} per "
+                   "minute\n",
+                   a.lid_frames, a.blinks.size(), a.minutes, a.blinks_per_minute());
+        fmt::print("An eye is closed where FAP 19 + FAP 21 (20 + 22) >= {:.0f} IRISD units; a "
+                   "blink's time is the middle of its closed frames\n\n",
+                   kClosedEye);
+        fmt::print("{:>5} {:>13} {:>8} {:>8} {:>7}  {:<9} {}\n", "blink", "frames", "time",
+                   "closure", "closed", "where", "PW");
+        for (std::size_t i = 0; i < a.blinks.size(); ++i) {
+            const BlinkMeasure& b = a.blinks[i];
+            fmt::print("{:>5} {:>13} {:>8.3f} {:>8.0f} {:>7}  {:<9} {}\n", i + 1,
+                       fmt::format("{}-{}", b.first_frame, b.last_frame),
+                       static_cast<double>(b.time) / kTicksPerSecond, b.closure,
+                       b.closes_fully() ? fmt::format("{}", b.closed_last - b.closed_first + 1)
+                                        : "NO",
+                       blink_place_info(b.place).key,
+                       b.word ? fmt::format("{} {}", *b.word + 1, words[*b.word].word.text) : "-");
+        }
+        fmt::print("\nWhere the blinks fell:\n");
+        for (const BlinkPlaceInfo& p : blink_place_table()) {
+            std::size_t c = a.blink_places[static_cast<std::size_t>(p.place)];
+            fmt::print("  {:<24} {:>5}  {:>5.1f} %\n", p.description, c,
+                       a.blinks.empty()
+                           ? 0.0
+                           : 100.0 * static_cast<double>(c) / static_cast<double>(a.blinks.size()));
+        }
+        fmt::print("Blinks that close fully: {} of {}\n", a.blinks_closed, a.blinks.size());
+        if (a.smallest_gap)
+            fmt::print("Smallest gap between blinks: {:.3f} s (before blink {})\n", *a.smallest_gap,
+                       a.smallest_gap_blink + 1);
+    }
+    if (a.brow_frames > 0) {
+        fmt::print("\nBrows: {} frames animate FAPs 31-36; {} raises (mean of FAPs 31-36, ENS)\n\n",
+                   a.brow_frames, a.raises.size());
+        fmt::print("{:>5} {:>13} {:>6} {:>8} {:>6}  {:<10} {:<8} {}\n", "raise", "frames", "peak",
+                   "at", "raise", "syllable", "stressed", "starts before");
+        for (std::size_t i = 0; i < a.raises.size(); ++i) {
+            const BrowRaiseMeasure& r = a.raises[i];
+            fmt::print("{:>5} {:>13} {:>6} {:>8} {:>6.0f}  {:<10} {:<8} {}\n", i + 1,
+                       fmt::format("{}-{}", r.first_frame, r.last_frame), r.peak_frame,
+                       frame_seconds(clock, r.peak_frame), r.peak,
+                       r.word ? words[*r.word].word.syllables[*r.syllable].text : "-",
+                       r.word ? (r.stressed ? "yes" : "no") : "-",
+                       r.word ? (r.starts_before ? "yes" : "no") : "-");
+        }
+        fmt::print(
+            "\nRaises peaking within a stressed syllable: {} of {} ({} stressed syllables)\n",
+            a.raises_on_stressed, a.raises.size(), a.stressed_syllables);
+        fmt::print("Raises starting before the syllable they peak in: {} of {}\n",
+                   a.raises_starting_before, a.raises_in_syllable);
+    }
+}
+
+void face_json(JsonWriter& j, const FaceAnalysis& a, FrameClock clock) {
+    auto seconds = [](Ticks t) { return static_cast<double>(t) / kTicksPerSecond; };
+    j.begin_object();
+    j.key("lid_frames").value(a.lid_frames);
+    j.key("brow_frames").value(a.brow_frames);
+    j.key("minutes").value(a.minutes);
+    j.key("blinks_per_minute").value(a.blinks_per_minute());
+    j.key("blinks").begin_array();
+    for (const BlinkMeasure& b : a.blinks) {
+        j.begin_object();
+        j.key("first_frame").value(b.first_frame);
+        j.key("last_frame").value(b.last_frame);
+        j.key("time").value(seconds(b.time));
+        j.key("closure").value(b.closure);
+        j.key("closes_fully").value(b.closes_fully());
+        j.key("closed_frames").value(b.closes_fully() ? b.closed_last - b.closed_first + 1 : 0);
+        j.key("place").value(blink_place_info(b.place).key);
+        j.key("word");
+        if (b.word)
+            j.value(*b.word + 1);
+        else
+            j.null();
+        j.end_object();
+    }
+    j.end_array();
+    j.key("blink_places").begin_object();
+    for (const BlinkPlaceInfo& p : blink_place_table())
+        j.key(p.key).value(a.blink_places[static_cast<std::size_t>(p.place)]);
+    j.end_object();
+    j.key("blinks_closed").value(a.blinks_closed);
+    j.key("smallest_gap");
+    if (a.smallest_gap)
+        j.value(*a.smallest_gap);
+    else
+        j.null();
+    j.key("raises").begin_array();
+    for (const BrowRaiseMeasure& r : a.raises) {
+        j.begin_object();
+        j.key("first_frame").value(r.first_frame);
+        j.key("last_frame").value(r.last_frame);
+        j.key("peak_frame").value(r.peak_frame);
+        j.key("peak_time").value(seconds(clock.time_of(r.peak_frame)));
+        j.key("peak").value(r.peak);
+        j.key("word");
+        if (r.word)
+            j.value(*r.word + 1);
+        else
+            j.null();
+        j.key("syllable");
+        if (r.syllable)
+            j.value(*r.syllable + 1);
+        else
+            j.null();
+        j.key("stressed").value(r.stressed);
+        j.key("starts_before").value(r.starts_before);
+        j.key("arousal").value(r.arousal);
+        j.end_object();
+    }
+    j.end_array();
+    j.key("raises_on_stressed").value(a.raises_on_stressed);
+    j.key("raises_in_syllable").value(a.raises_in_syllable);
+    j.key("raises_starting_before").value(a.raises_starting_before);
+    j.key("stressed_syllables").value(a.stressed_syllables);
+    j.end_object();
+}
+
 void print_analysis_text(const std::string& stream, const fap::Header& header,
                          const std::vector<TimedWord>& words, const StreamAnalysis& a, double gain,
-                         const LipAnalysis& lip) {
+                         const LipAnalysis& lip, const FaceAnalysis& face, FrameClock clock) {
     fmt::print("{}: {} prosodic words, {} frames at {} fps; positions in face heights "
                "(head_pitch / {}), downward positive\n\n",
                stream, words.size(), header.frame_count, header.frame_rate, gain);
@@ -420,11 +561,12 @@ void print_analysis_text(const std::string& stream, const fap::Header& header,
     fmt::print("Largest frame step: {} AU at frame {}; bound from the nods: {:.1f} AU\n",
                a.max_step_au, a.max_step_frame, a.step_bound_au);
     if (lip.animated()) print_lips_text(words, lip);
+    if (face.animated()) print_face_text(words, face, clock);
 }
 
 void print_analysis_json(const std::string& stream, const fap::Header& header,
                          const std::vector<TimedWord>& words, const StreamAnalysis& a, double gain,
-                         const LipAnalysis& lip) {
+                         const LipAnalysis& lip, const FaceAnalysis& face, FrameClock clock) {
     auto seconds = [](Ticks t) { return static_cast<double>(t) / kTicksPerSecond; };
     JsonWriter j;
     j.begin_object();
@@ -501,6 +643,10 @@ void print_analysis_json(const std::string& stream, const fap::Header& header,
         j.key("lips");
         lips_json(j, words, lip);
     }
+    if (face.animated()) {
+        j.key("face");
+        face_json(j, face, clock);
+    }
     j.end_object();
     std::cout << j.str();
 }
@@ -514,7 +660,10 @@ int run_analyze_command(const std::vector<std::string>& args) {
                    "is; then summaries by (P,A) (Table 3) and of where the peaks fell (Table 4). "
                    "When the stream moves the lips (FAPs 3-5 or FAP 1), then per syllable the "
                    "visemes its phones ask for, the mouth opening the stream shows and whether "
-                   "its bilabials close, and whether the long pauses close the mouth."};
+                   "its bilabials close, and whether the long pauses close the mouth. When it "
+                   "moves the lids (FAPs 19-22) or brows (31-36), its blinks per minute, where "
+                   "each falls (pause, PW boundary, stressed syllable, other), whether it closes "
+                   "fully and the smallest gap, and the brow raises against stressed syllables."};
     UtteranceOptions uo;
     std::string stream_path, format_text;
     uo.add(cl);
@@ -545,10 +694,13 @@ int run_analyze_command(const std::vector<std::string>& args) {
         const std::int64_t mouth_limit = clock.frames_to_show(utterance.end);
         std::vector<std::optional<double>> head_pitch;
         std::vector<MouthFrame> mouth;
+        std::vector<LidsBrowsFrame> lids_brows;
         while (auto frame = reader.next()) {
             if (frame->index < 0) continue;
             auto k = static_cast<std::size_t>(frame->index);
             if (k >= head_pitch.size()) head_pitch.resize(k + 1);
+            if (k >= lids_brows.size()) lids_brows.resize(k + 1);
+            lids_brows[k] = lids_brows_frame(*frame);
             if (frame->mask.test(fap::kHeadPitchFap))
                 head_pitch[k] = frame->value(fap::kHeadPitchFap);
             if (frame->index < mouth_limit) {
@@ -561,12 +713,13 @@ int run_analyze_command(const std::vector<std::string>& args) {
         LipAnalysis lip =
             analyze_lips(utterance, mouth, clock, settings, lips::choose_phone_set(utterance),
                          [](const Diagnostic& d) { fmt::print(stderr, "{}\n", d); });
+        FaceAnalysis face = analyze_face(utterance, lids_brows, clock, settings);
         if (*format == ReportFormat::json)
             print_analysis_json(stream_input.display_name(), header, utterance.words, analysis,
-                                settings.gain_au_per_face_height, lip);
+                                settings.gain_au_per_face_height, lip, face, clock);
         else
             print_analysis_text(stream_input.display_name(), header, utterance.words, analysis,
-                                settings.gain_au_per_face_height, lip);
+                                settings.gain_au_per_face_height, lip, face, clock);
     } catch (const Error& e) {
         fmt::print(stderr, "{}\n", e.diagnostic());
         return error_exit_status(e);

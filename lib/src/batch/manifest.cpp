@@ -15,7 +15,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr std::array<ManifestKeyInfo, 9> kKeys{{
+constexpr std::array<ManifestKeyInfo, 10> kKeys{{
     {ManifestKey::seed, "seed", "a whole number from 0 to 18446744073709551615"},
     {ManifestKey::lang, "lang", "yue|cmn"},
     {ManifestKey::model, "model", "a model settings file"},
@@ -25,6 +25,7 @@ constexpr std::array<ManifestKeyInfo, 9> kKeys{{
     {ManifestKey::name, "name", "the header's stream name"},
     {ManifestKey::strict, "strict", "true|false"},
     {ManifestKey::verbose, "verbose", "true|false"},
+    {ManifestKey::living, "living", "true|false"},
 }};
 
 bool is_blank(char c) {
@@ -136,6 +137,13 @@ public:
             seen.emplace(key, f.column);
             set(e, f, key, value);
         }
+        // living=true: as synth's --living, where the line gives no mode of its own.
+        if (living_) {
+            std::vector<const LayerInfo*> chosen;
+            for (const LayerInfo* layer : layer_table())
+                if (seen.count(std::string(layer->key)) != 0) chosen.push_back(layer);
+            make_living(e.layers, chosen);
+        }
         return e;
     }
 
@@ -220,6 +228,9 @@ private:
         case ManifestKey::verbose:
             e.verbose = parse_bool(f, key, value);
             return;
+        case ManifestKey::living:
+            living_ = parse_bool(f, key, value);
+            return;
         }
     }
 
@@ -227,6 +238,7 @@ private:
     const std::string& folder_;
     std::size_t line_number_;
     std::string_view line_;
+    mutable bool living_ = false;
 };
 
 // A file some line reads, and which line and as what.

@@ -1,7 +1,9 @@
 // The paper's Section 4 as a measurement: per PW, the amplitude, average position and peak
 // point of head_pitch, and Table 3- and Table 4-like summaries (`fapgen analyze`); and the lips
 // measured against the phones: per syllable its visemes, its mouth opening and whether its
-// bilabials close, and whether the long pauses close the mouth (docs/analyze.md, "Lips").
+// bilabials close, and whether the long pauses close the mouth (docs/analyze.md, "Lips"); and
+// the living face: the blinks on FAPs 19-22 and the brow raises on 31-36 against the PWs
+// (docs/analyze.md, "Blinks and brows").
 #pragma once
 
 #include "fapgen/fap/stream.hpp"
@@ -14,6 +16,8 @@
 #include <array>
 #include <cstdint>
 #include <optional>
+#include <span>
+#include <string_view>
 #include <vector>
 
 namespace fapgen::synth {
@@ -153,5 +157,86 @@ struct LipAnalysis {
 LipAnalysis analyze_lips(const Utterance& utterance, const std::vector<MouthFrame>& mouth,
                          FrameClock clock, const ModelSettings& settings, lips::PhoneSet set,
                          const DiagnosticSink& warnings = {});
+
+// ------------------------------------------------------------------------ blinks and brows
+
+// What one frame of a stream shows of the lids and the brows.
+struct LidsBrowsFrame {
+    bool lids = false; // animates one of FAPs 19-22 (a FAP masked off counts as 0)
+    // Each eye's closure, IRISD units: top lid down plus bottom lid up (FAPs 19 + 21, 20 + 22).
+    // 1024 (one IRISD, the neutral opening) closes the eye.
+    double closure_left = 0, closure_right = 0;
+    bool brows = false;    // animates one of FAPs 31-36
+    double brow_raise = 0; // the mean of FAPs 31-36, ENS units
+};
+
+LidsBrowsFrame lids_brows_frame(const fap::Frame& frame);
+
+// Where a blink falls against the speech, in this order of precedence (docs/analyze.md):
+enum class BlinkPlace : std::uint8_t {
+    pause,    // within a pause (or the silence before or after the speech), widened by the window
+    boundary, // within the window of a PW boundary with no pause
+    stressed, // within a stressed syllable, its start moved earlier by the window
+    other,
+};
+
+struct BlinkPlaceInfo {
+    BlinkPlace place;
+    std::string_view key;
+    std::string_view description;
+};
+
+std::span<const BlinkPlaceInfo> blink_place_table();
+const BlinkPlaceInfo& blink_place_info(BlinkPlace place);
+
+// How far (either side) from a boundary or pause a blink still counts as falling there: the
+// closure of a blink placed on it lands within a frame or two of it.
+inline constexpr Ticks kBlinkPlaceWindow = 100 * kTicksPerMillisecond;
+// The closure at which an eye is closed: its lids have moved one IRISD together.
+inline constexpr double kClosedEye = 1024;
+
+struct BlinkMeasure {
+    std::int64_t first_frame = 0, last_frame = 0; // the frames where an eye is not fully open
+    // The frames where both eyes are closed (kClosedEye), when it closes fully.
+    std::int64_t closed_first = -1, closed_last = -1;
+    bool closes_fully() const { return closed_first >= 0; }
+    double closure = 0; // the greatest closure of the less closed eye, IRISD units
+    Ticks time = 0;     // the middle of the closed frames, else the frame of greatest closure
+    BlinkPlace place = BlinkPlace::other;
+    std::optional<std::size_t> word; // the PW its time falls in, if any
+};
+
+struct BrowRaiseMeasure {
+    std::int64_t first_frame = 0, last_frame = 0; // frames with the brows raised
+    std::int64_t peak_frame = 0;                  // the first frame of the highest raise
+    double peak = 0;                              // mean of FAPs 31-36 there, ENS
+    // The syllable the peak frame's time falls in (PW and syllable, from 0), if any.
+    std::optional<std::size_t> word, syllable;
+    bool stressed = false;      // that syllable is stressed
+    bool starts_before = false; // the first raised frame comes before that syllable starts
+    double arousal = 0;         // that syllable's PW's arousal
+};
+
+struct FaceAnalysis {
+    std::size_t lid_frames = 0, brow_frames = 0; // frames animating FAPs 19-22, 31-36
+    double minutes = 0;                          // the frames' length
+    std::vector<BlinkMeasure> blinks;
+    std::array<std::size_t, 4> blink_places{}; // by BlinkPlace
+    std::size_t blinks_closed = 0;
+    std::optional<double> smallest_gap; // s, between consecutive blinks' times
+    std::size_t smallest_gap_blink = 0; // the later blink of that gap, from 0
+    std::vector<BrowRaiseMeasure> raises;
+    std::size_t raises_on_stressed = 0, raises_in_syllable = 0, raises_starting_before = 0;
+    std::size_t stressed_syllables = 0;
+    double blinks_per_minute() const {
+        return minutes > 0 ? static_cast<double>(blinks.size()) / minutes : 0;
+    }
+    bool animated() const { return lid_frames + brow_frames > 0; }
+};
+
+// Measures a stream's blinks and brow raises against the utterance (`frames[k]` is frame k;
+// pauses are silences of at least settings.blink.pause_min_ms between PWs).
+FaceAnalysis analyze_face(const Utterance& utterance, const std::vector<LidsBrowsFrame>& frames,
+                          FrameClock clock, const ModelSettings& settings);
 
 } // namespace fapgen::synth

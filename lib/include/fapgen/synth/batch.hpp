@@ -34,7 +34,18 @@ std::vector<ManifestField> split_manifest_line(std::string_view line, const Sour
 
 // The options a line may set after its three paths, each as `fapgen synth` has it; the layers'
 // keys (`head`, `lips`) come from the layer table.
-enum class ManifestKey { seed, lang, model, fps, timing_format, tier, name, strict, verbose };
+enum class ManifestKey {
+    seed,
+    lang,
+    model,
+    fps,
+    timing_format,
+    tier,
+    name,
+    strict,
+    verbose,
+    living
+};
 
 struct ManifestKeyInfo {
     ManifestKey key;
