@@ -127,6 +127,22 @@ TEST(Manifest, ThreePathsAndDefaults) {
     EXPECT_EQ(layer(e, "lips").mode, "fap");
 }
 
+TEST(Manifest, LivingTurnsOnTheLivingLayersButWhatTheLineGives) {
+    Manifest m = parse("a.pw b.txt 1.fap living=true\n"
+                       "a.pw b.txt 2.fap blink=none living=true\n"
+                       "a.pw b.txt 3.fap living=false\n");
+    ASSERT_TRUE(m.errors.empty());
+    ASSERT_EQ(m.entries.size(), 3u);
+    EXPECT_EQ(layer(m.entries[0], "blink").mode, "conversation");
+    EXPECT_EQ(layer(m.entries[0], "brows").mode, "prosodic");
+    EXPECT_EQ(layer(m.entries[0], "head").mode, "prosodic");
+    EXPECT_EQ(layer(m.entries[0], "lips").mode, "fap");
+    EXPECT_EQ(layer(m.entries[1], "blink").mode, "none"); // the line's own key wins
+    EXPECT_EQ(layer(m.entries[1], "brows").mode, "prosodic");
+    EXPECT_EQ(layer(m.entries[2], "blink").mode, "none");
+    EXPECT_EQ(layer(m.entries[2], "brows").mode, "none");
+}
+
 TEST(Manifest, DashMeansNominalTimingOrNoAnnotation) {
     Manifest m = parse("a.pw - x.fap\n- list.txt y.fap\n");
     ASSERT_EQ(m.entries.size(), 2u);

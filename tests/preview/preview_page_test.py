@@ -660,6 +660,50 @@ def case_face(args, work):
         browser.close()
 
 
+def case_living(args, work):
+    """The example with --living: every frame where the stream closes both eyes (FAP 19 + 21
+    and 20 + 22 at 1024) is drawn with the lids meeting, every frame with the lids at rest
+    open, and the brows raised where FAPs 33, 34 raise them."""
+    stream = os.path.join(work, "living.fap")
+    run([args.fapgen, "synth", "--pw", os.path.join(args.examples, "victoria-peak.pw"),
+         "--timing", os.path.join(args.examples, "victoria-peak.txt"), "--living", "--seed", "5",
+         "-q", "-o", stream])
+    fap = read_fap(stream)
+    v = fap["values"]
+    at = lambda f, k: v.get(f, {}).get(k, 0)
+    closed = [k for k in range(fap["frames"])
+              if at(19, k) + at(21, k) >= 1024 and at(20, k) + at(22, k) >= 1024]
+    still = [k for k in range(fap["frames"]) if all(at(f, k) == 0 for f in range(19, 23))]
+    raised = [k for k in range(fap["frames"]) if at(33, k) > 100]
+    if not closed or not raised:
+        fail("the --living stream closes the eyes on {} frames and raises the brows past 100 "
+             "ENS on {}".format(len(closed), len(raised)))
+    page = preview(args, stream, os.path.join(work, "living.html"), [])
+    browser = open_page(args, work, page)
+    try:
+        for k in closed:
+            d = browser.evaluate("fapgen.seek({}); fapgen.drawn()".format(k))
+            if d["eyelidClosureLeft"] < 0.999 or d["eyelidClosureRight"] < 0.999:
+                fail("frame {}: the stream closes the eyes, the lids are drawn {} and {} "
+                     "closed".format(k, d["eyelidClosureLeft"], d["eyelidClosureRight"]))
+        for k in still[::10]:
+            d = browser.evaluate("fapgen.seek({}); fapgen.drawn()".format(k))
+            if abs(d["eyelidClosureLeft"]) > 0.001 or abs(d["eyelidClosureRight"]) > 0.001:
+                fail("frame {}: lids at rest drawn {} closed".format(k, d["eyelidClosureLeft"]))
+        for k in raised:
+            d = browser.evaluate("fapgen.seek({}); fapgen.drawn()".format(k))
+            if abs(d["browRaiseLeft"] - at(33, k)) > 0.1 or abs(d["browRaiseRight"] - at(34, k)) > 0.1:
+                fail("frame {}: brows drawn {} and {}, the stream raises them {} and {}".format(
+                    k, d["browRaiseLeft"], d["browRaiseRight"], at(33, k), at(34, k)))
+        errors = browser.errors()
+        if errors:
+            fail("the page logged errors:\n" + "\n".join(errors))
+        print("living: {} frames drawn with the eyes closed, {} with the brows raised".format(
+            len(closed), len(raised)))
+    finally:
+        browser.close()
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--fapgen")
@@ -667,7 +711,7 @@ def main():
     p.add_argument("--chromium")
     p.add_argument("--examples")
     p.add_argument("--work")
-    p.add_argument("--case", choices=["offline", "errors", "fap", "viseme", "face"])
+    p.add_argument("--case", choices=["offline", "errors", "fap", "viseme", "face", "living"])
     p.add_argument("--screenshot")
     p.add_argument("--check-offline", metavar="PAGE", help="scan one page and exit")
     args = p.parse_args()
@@ -677,7 +721,7 @@ def main():
     shutil.rmtree(args.work, ignore_errors=True)
     os.makedirs(args.work)
     {"offline": case_offline, "errors": case_errors, "fap": case_fap,
-     "viseme": case_viseme, "face": case_face}[args.case](args, args.work)
+     "viseme": case_viseme, "face": case_face, "living": case_living}[args.case](args, args.work)
 
 
 if __name__ == "__main__":

@@ -4,6 +4,7 @@ add_executable(synth_tests
   blend_bias_test.cpp
   face_test.cpp
   lip_analysis_test.cpp
+  living_test.cpp
   model_test.cpp
   pipeline_test.cpp
   settings_test.cpp

@@ -1,7 +1,8 @@
 // A face fed one PW at a time renders, frame for frame, what the face of the whole utterance
 // renders: every head mode, every way of writing the lips, phones split from syllables, phones
 // whose labels decide the phone set, Polly and Azure visemes, nominal timing, several seeds
-// and frame rates. And it does so as the PWs come, keeping a window, not the utterance.
+// and frame rates, with and without the living face's blinks and brows. And it does so as the PWs
+// come, keeping a window, not the utterance.
 #include "fapgen/synth/head/head.hpp"
 #include "fapgen/synth/lips/layer.hpp"
 #include "fapgen/synth/pipeline.hpp"
@@ -230,6 +231,50 @@ TEST(Streaming, EveryModeRendersAsTheWholeUtterance) {
                         }
                 }
     EXPECT_EQ(cases, 4u * 2 * 2 * 2 * 12);
+}
+
+// The living face's layers, alone and over the head and the lips: blinks and brow raises drawn
+// as the PWs come land where the whole utterance puts them.
+TEST(Streaming, LivingFaceRendersAsTheWholeUtterance) {
+    const ModelSettings settings;
+    std::size_t cases = 0;
+    for (Phones phones : {Phones::romanisation, Phones::polly})
+        for (bool nominal : {false, true})
+            for (int fps : {25, 30, 24})
+                for (std::uint64_t seed : {7u, 12345u}) {
+                    Generator generator(seed * 17 + static_cast<std::uint64_t>(fps));
+                    const Utterance u = generator.make(48, nominal, phones, settings, fps);
+                    struct Modes {
+                        const char *head, *lips, *blink, *brows;
+                    };
+                    for (Modes m : {Modes{"prosodic", "fap", "conversation", "none"},
+                                    Modes{"random", "both", "none", "prosodic"},
+                                    Modes{"prosodic", "viseme", "conversation", "prosodic"},
+                                    Modes{"none", "none", "conversation", "prosodic"}}) {
+                        SynthesisOptions options;
+                        options.fps = fps;
+                        options.seed = seed;
+                        options.layers = {{find_layer("head"), m.head},
+                                          {find_layer("lips"), m.lips},
+                                          {find_layer("blink"), m.blink},
+                                          {find_layer("brows"), m.brows}};
+                        const Rendered a = whole(u, settings, options);
+                        const Rendered b = streamed(u, settings, options);
+                        const std::string what = fmt::format(
+                            "{} phones, {} timing, {} fps, seed {}, --head {} --lips {} --blink "
+                            "{} --brows {}",
+                            phones_name(phones), nominal ? "nominal" : "measured", fps, seed,
+                            m.head, m.lips, m.blink, m.brows);
+                        ASSERT_EQ(a.frame_count, b.frame_count) << what;
+                        ASSERT_EQ(a.frames.size(), b.frames.size()) << what;
+                        for (std::size_t k = 0; k < a.frames.size(); ++k)
+                            ASSERT_EQ(a.frames[k], b.frames[k]) << what << ", frame " << k;
+                        // They come out as the PWs come, not at the end.
+                        EXPECT_GT(b.before_last_pw, a.frame_count / 2) << what;
+                        ++cases;
+                    }
+                }
+    EXPECT_EQ(cases, 2u * 2 * 3 * 2 * 4);
 }
 
 // Over a long utterance the layers keep a window: the head's knots and nods and the lips'
