@@ -428,8 +428,9 @@ void print_face_text(const std::vector<TimedWord>& words, const FaceAnalysis& a,
                        a.smallest_gap_blink + 1);
     }
     if (a.brow_frames > 0) {
-        fmt::print("\nBrows: {} frames animate FAPs 31-36; {} raises (mean of FAPs 31-36, ENS)\n\n",
-                   a.brow_frames, a.raises.size());
+        fmt::print("\nBrows: {} frames animate FAPs 31-36; {} raise{} (mean of FAPs 31-36, "
+                   "ENS)\n\n",
+                   a.brow_frames, a.raises.size(), a.raises.size() == 1 ? "" : "s");
         fmt::print("{:>5} {:>13} {:>6} {:>8} {:>6}  {:<10} {:<8} {}\n", "raise", "frames", "peak",
                    "at", "raise", "syllable", "stressed", "starts before");
         for (std::size_t i = 0; i < a.raises.size(); ++i) {
