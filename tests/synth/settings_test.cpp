@@ -111,6 +111,9 @@ ModelSettings changed_settings() {
     x.medial_share = 0.2;
     x.diphthong_first_share = 0.55;
     x.triphthong_shares = {0.3, 0.5, 0.2};
+    // The living face's: every one moved within its range.
+    s.blink = {15, 30, 0.25, 300, 1200, 0.75, 120, 700, 90, 50, 0.45, 0.95, 0.2};
+    s.brows = {0.5, 0.8, 0.4, 120, 300, 50, 150, 0.95, 0.85, 0.65};
     return s;
 }
 
@@ -133,6 +136,8 @@ TEST(Settings, FileHasTheTomlLayout) {
     for (std::string t :
          {"closure", "labiodental", "pause", "lead", "vowel", "outer_lower_lip", "split"})
         expected.push_back("[lips." + t + "]");
+    expected.push_back("[blink]");
+    expected.push_back("[brows]");
     EXPECT_EQ(tables, expected);
     for (std::string line :
          {"\nnominal_syllable = 0.2 ",
@@ -230,8 +235,10 @@ TEST(Settings, TableRowsAreComplete) {
         EXPECT_EQ(find_setting(row.key()), &row);
     }
     // Every member of ModelSettings: the head's, then the lips' targets (15 visemes x 7),
-    // dominance (exponent, window; 9 classes x 4 groups x 3), rules (10) and split (22).
-    EXPECT_EQ(keys.size(), 1u + 1 + 1 + 4 + 4 * 5 + 3 + 2 + 15 * 7 + 2 + 9 * 4 * 3 + 10 + 22);
+    // dominance (exponent, window; 9 classes x 4 groups x 3), rules (10) and split (22), the
+    // blinks' (13) and the brows' (10).
+    EXPECT_EQ(keys.size(),
+              1u + 1 + 1 + 4 + 4 * 5 + 3 + 2 + 15 * 7 + 2 + 9 * 4 * 3 + 10 + 22 + 13 + 10);
     EXPECT_TRUE(is_setting_table("head"));
     EXPECT_TRUE(is_setting_table("head.point4"));
     EXPECT_FALSE(is_setting_table("head.point5"));
