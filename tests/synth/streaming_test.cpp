@@ -242,7 +242,7 @@ TEST(Streaming, LayersKeepAWindowNotTheUtterance) {
     start.phone_origin = u.phone_origin;
     SynthesisOptions options;
     Face face = Face::streamed(start, settings, options);
-    const auto* head = dynamic_cast<const HeadTrack*>(face.track("head"));
+    const auto* head = dynamic_cast<const HeadLayerTrack*>(face.track("head"));
     const auto* lips = dynamic_cast<const lips::LipsTrack*>(face.track("lips"));
     ASSERT_NE(head, nullptr);
     ASSERT_NE(lips, nullptr);

@@ -95,7 +95,7 @@ inline Synthesized synthesize(const std::vector<TimedWord>& words, const ModelSe
     Face face(u, settings, so, [&](const Diagnostic&) { ++out.warnings; });
     out.frame_count = face.frame_count();
     face.render([&](const fap::Frame& f) { out.frames.push_back(f); });
-    if (const auto* head = dynamic_cast<const HeadTrack*>(face.track("head")))
+    if (const auto* head = dynamic_cast<const HeadLayerTrack*>(face.track("head")))
         out.nods = head->nods();
     for (const fap::Frame& f : out.frames)
         out.head_pitch.push_back(f.mask.test(fap::kHeadPitchFap)

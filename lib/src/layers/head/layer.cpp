@@ -19,12 +19,12 @@ std::span<const LayerMode> head_modes() {
 }
 
 std::unique_ptr<LayerTrack> build_head(const LayerContext& context, std::string_view mode) {
-    return std::make_unique<HeadTrack>(context, *find_head_mode(mode));
+    return std::make_unique<HeadLayerTrack>(context, *find_head_mode(mode));
 }
 
 } // namespace
 
-HeadTrack::HeadTrack(const LayerContext& context, HeadMode mode)
+HeadLayerTrack::HeadLayerTrack(const LayerContext& context, HeadMode mode)
     : clock_(context.clock), planner_(context.settings, mode, context.utterance.language,
                                       context.clock, context.seed, context.warnings),
       blender_(
@@ -34,24 +34,24 @@ HeadTrack::HeadTrack(const LayerContext& context, HeadMode mode)
     channels_.owned.set(fap::kHeadPitchFap);
 }
 
-void HeadTrack::take_placed() {
+void HeadLayerTrack::take_placed() {
     for (Nod& n : blender_.take_placed())
         nods_.push_back(n);
 }
 
-void HeadTrack::extend(const TimedWord& word, std::span<const Timed<Phone>>) {
+void HeadLayerTrack::extend(const TimedWord& word, std::span<const Timed<Phone>>) {
     // The nods draw their numbers in PW order, as the PWs come.
     blender_.push(planner_.plan(word));
     take_placed();
 }
 
-void HeadTrack::finish(Ticks) {
+void HeadLayerTrack::finish(Ticks) {
     blender_.finish();
     take_placed();
     finished_ = true;
 }
 
-std::int64_t HeadTrack::ready_frames() const {
+std::int64_t HeadLayerTrack::ready_frames() const {
     if (finished_) return kAllFrames;
     if (curve_.knots().empty()) return 0;
     // A frame before the last knot samples knots that are all known; a knot still to come
@@ -59,11 +59,11 @@ std::int64_t HeadTrack::ready_frames() const {
     return clock_.first_at_or_after(curve_.knots().back().time);
 }
 
-void HeadTrack::contribute(std::int64_t frame, FaceFrame& face) {
+void HeadLayerTrack::contribute(std::int64_t frame, FaceFrame& face) {
     face.add(fap::kHeadPitchFap, curve_.at_frame(frame) * gain_);
 }
 
-void HeadTrack::release(std::int64_t frame) {
+void HeadLayerTrack::release(std::int64_t frame) {
     curve_.drop_behind();
     if (nods_.size() < 1024) return;
     const Ticks now = clock_.time_of(frame);

@@ -1,7 +1,8 @@
 // The head layer: the paper's sine model of head nods (Zhang, Wu, Meng and Cai), one nod per
 // prosodic word on head_pitch (FAP 48).
 //
-//   TimedWord --NodPlanner--> Nod --TrackBlender--> Knot... (face heights) --HeadTrack--> FAP 48
+//   TimedWord --NodPlanner--> Nod --TrackBlender--> Knot... (face heights)
+//             --HeadLayerTrack--> FAP 48
 //
 // Each stage runs one PW at a time. The track is in face heights, downward positive; the layer
 // turns it into head_pitch angle units through its gain.
@@ -148,9 +149,9 @@ private:
 
 // The head layer's track: the nods of the PWs, planned and blended as they arrive, on
 // head_pitch. A PW's knots are final once the next PW is known (its junction).
-class HeadTrack final : public LayerTrack {
+class HeadLayerTrack final : public LayerTrack {
 public:
-    HeadTrack(const LayerContext& context, HeadMode mode);
+    HeadLayerTrack(const LayerContext& context, HeadMode mode);
     const ChannelSet& channels() const override { return channels_; }
     void extend(const TimedWord& word, std::span<const Timed<Phone>> phones) override;
     void finish(Ticks end) override;
