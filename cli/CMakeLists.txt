@@ -6,6 +6,7 @@ add_executable(fapgen
   progress.cpp
   fap_commands.cpp
   synth_commands.cpp
+  analysis_report.cpp
   synth_job.cpp
   batch_command.cpp
   plot_command.cpp

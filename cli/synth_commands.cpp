@@ -1,4 +1,5 @@
 // fapgen synth | analyze | model: the head-movement model of Zhang, Wu, Meng and Cai.
+#include "analysis_report.hpp"
 #include "command.hpp"
 #include "fapgen/fap/json.hpp"
 #include "fapgen/fap/output.hpp"
@@ -145,10 +146,6 @@ int run_synth_command(const std::vector<std::string>& args) {
 }
 
 // ---------------------------------------------------------------------------------- analyze
-
-std::string pa_text(double p, double a) {
-    return fmt::format("({},{})", p, a);
-}
 
 std::string syllable_text(const TimedWord& w, std::optional<std::size_t> i) {
     return i ? w.word.syllables[*i].text : std::string("(pause)");
@@ -397,24 +394,11 @@ void print_analysis_text(const std::string& stream, const fap::Header& header,
                    m.peak_syllable ? peak_rule_info(m.peak_class).key : "-", rules, m.nod_amp,
                    m.nod_amp_in_range ? " " : "!", w.word.text);
     }
-    fmt::print("\nBy (P,A), as Table 3 of the paper:\n");
-    fmt::print("  {:<9} {:>4}  {:>14} {:>7}  {:>12} {:>7}\n", "(P,A)", "PWs", "amplitude mean",
-               "std", "average mean", "std");
-    for (const ExpressivityGroup& g : a.groups)
-        fmt::print("  {:<9} {:>4}  {:>14.4f} {:>7.4f}  {:>12.4f} {:>7.4f}\n",
-                   pa_text(g.pleasure, g.arousal), g.count, g.amplitude_mean, g.amplitude_std,
-                   g.average_mean, g.average_std);
+    print_groups_text(a.groups);
+    print_peaks_text(a);
     std::size_t total = 0;
     for (std::size_t c : a.peak_counts)
         total += c;
-    fmt::print("\nWhere the peaks fell, as Table 4 of the paper:\n");
-    for (const PeakRuleInfo& r : peak_rule_table()) {
-        std::size_t c = a.peak_counts[static_cast<std::size_t>(r.rule)];
-        fmt::print("  {:<28} {:>5}  {:>5.1f} %\n", r.display, c,
-                   total ? 100.0 * static_cast<double>(c) / static_cast<double>(total) : 0.0);
-    }
-    fmt::print("\nPeaks on the syllable the rules choose: {} of {}\n", a.peaks_on_rule_syllable,
-               total);
     fmt::print("Eq. 1 Amp (lowest - Avg) in its Table 5 range: {} of {}\n", a.peaks_in_range,
                total);
     fmt::print("Largest frame step: {} AU at frame {}; bound from the nods: {:.1f} AU\n",
@@ -475,24 +459,8 @@ void print_analysis_json(const std::string& stream, const fap::Header& header,
         j.end_object();
     }
     j.end_array();
-    j.key("by_pa").begin_array();
-    for (const ExpressivityGroup& g : a.groups) {
-        j.begin_object();
-        j.key("pleasure").value(g.pleasure);
-        j.key("arousal").value(g.arousal);
-        j.key("count").value(g.count);
-        j.key("amplitude_mean").value(g.amplitude_mean);
-        j.key("amplitude_std").value(g.amplitude_std);
-        j.key("average_mean").value(g.average_mean);
-        j.key("average_std").value(g.average_std);
-        j.end_object();
-    }
-    j.end_array();
-    j.key("peaks").begin_object();
-    for (const PeakRuleInfo& r : peak_rule_table())
-        j.key(r.key).value(a.peak_counts[static_cast<std::size_t>(r.rule)]);
-    j.end_object();
-    j.key("peaks_on_rule_syllable").value(a.peaks_on_rule_syllable);
+    groups_json(j, a.groups);
+    peaks_json(j, a);
     j.key("eq1_amp_in_range").value(a.peaks_in_range);
     j.key("max_step_au").value(a.max_step_au);
     j.key("max_step_frame").value(a.max_step_frame);
