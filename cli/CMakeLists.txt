@@ -7,6 +7,7 @@ add_executable(fapgen
   fap_commands.cpp
   synth_commands.cpp
   analysis_report.cpp
+  calibrate_command.cpp
   synth_job.cpp
   batch_command.cpp
   plot_command.cpp

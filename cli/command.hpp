@@ -31,5 +31,6 @@ int run_analyze(const std::vector<std::string>& args);
 int run_model(const std::vector<std::string>& args);
 int run_plot(const std::vector<std::string>& args);
 int run_preview(const std::vector<std::string>& args);
+int run_calibrate(const std::vector<std::string>& args);
 
 } // namespace fapgen::cli

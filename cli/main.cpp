@@ -11,7 +11,7 @@
 namespace fapgen::cli {
 namespace {
 
-constexpr std::array<Command, 10> kCommands{{
+constexpr std::array<Command, 11> kCommands{{
     {"synth", "write a .fap stream from a prosodic-word annotation and its timing", run_synth},
     {"batch", "synthesise the utterances a manifest lists, on several threads or in shards",
      run_batch},
@@ -19,6 +19,8 @@ constexpr std::array<Command, 10> kCommands{{
      run_analyze},
     {"plot", "draw a stream's head nods, lips and visemes against its utterance as SVG", run_plot},
     {"preview", "write an HTML page that plays a stream on a face, with its audio", run_preview},
+    {"calibrate", "fit the head model to a speaker from a head track of annotated speech",
+     run_calibrate},
     {"model", "print the model's settings (head and lips) with their sources", run_model},
     {"validate", "check .fap files and report what each player would fail on", run_validate},
     {"info", "summarise a .fap stream: header, FAPs present, value ranges", run_info},

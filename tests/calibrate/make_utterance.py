@@ -26,9 +26,6 @@ DEFAULT_POINTS = [(0.0, 0.0), (0.0, 0.5), (1.0, 0.5), (1.0, 1.0)]
 BASES = ["si", "gong", "saan", "ding", "taai", "ping", "fun", "jing", "ming", "lam", "kei",
          "gaan", "ho", "fu", "ham", "haa", "leon", "ci", "bei", "dang", "sau", "hoeng", "zeoi",
          "maa", "nei", "hou", "ngo", "tin", "seoi", "wong"]
-# One CJK character per syllable (none in the stress lexicon), so that characters and
-# syllables pair one to one.
-CHARS = "天地山水風雲花草木石日月星光海河田林門窗書畫歌聲心意人家春秋"
 
 
 def model_points(path):
@@ -68,8 +65,9 @@ def generate(words, seed, points, fps):
             if s == stress_at:
                 text += "*"
             syllables.append(text)
-        chars = "".join(rng.choice(CHARS) for _ in range(n))
-        pw_lines.append(f"{chars} {number(p)} {number(a)} {' '.join(syllables)}")
+        # The PW's text names it (pw1, pw2, ...): no characters, so no readings to check them
+        # against and no stress lexicon; the stress is the '*'.
+        pw_lines.append(f"pw{w + 1} {number(p)} {number(a)} {' '.join(syllables)}")
         for text in syllables:
             d = rng.randint(min_ms, 350) / 1000
             labels.append((t, t + d, text.rstrip("*")))
