@@ -31,13 +31,14 @@ std::size_t measured_words(const StreamAnalysis& a) {
     return n;
 }
 
-void print_text(const HeadTrack& track, std::string_view format, const Calibration& c,
-                std::string_view estimator, std::string_view avg_estimator) {
-    fmt::print("{}: {} track, {} samples at {:.3f} per second, measured at {} fps ({} of {} "
+void print_text(const HeadTrack& track, std::string_view format, std::string_view reference,
+                const Calibration& c, std::string_view estimator, std::string_view avg_estimator) {
+    fmt::print("{}: {} track (reference {}), {} samples at {:.3f} per second, measured at {} fps "
+               "({} of {} "
                "frames gaps); {} of {} prosodic words measured; positions in face heights "
                "(head_pitch / {}), downward positive\n",
-               track.source, format, track.samples.size(), track.rate, c.fps, c.gap_frames,
-               c.frames, measured_words(c.analysis), c.analysis.words.size(),
+               track.source, format, reference, track.samples.size(), track.rate, c.fps,
+               c.gap_frames, c.frames, measured_words(c.analysis), c.analysis.words.size(),
                c.settings.gain_au_per_face_height);
     print_groups_text(c.analysis.groups);
     print_peaks_text(c.analysis);
@@ -58,12 +59,13 @@ void print_text(const HeadTrack& track, std::string_view format, const Calibrati
     }
 }
 
-void print_json(const HeadTrack& track, std::string_view format, const Calibration& c,
-                std::string_view estimator, std::string_view avg_estimator) {
+void print_json(const HeadTrack& track, std::string_view format, std::string_view reference,
+                const Calibration& c, std::string_view estimator, std::string_view avg_estimator) {
     JsonWriter j;
     j.begin_object();
     j.key("track").value(track.source);
     j.key("format").value(format);
+    j.key("reference").value(reference);
     j.key("samples").value(track.samples.size());
     j.key("rate").value(track.rate);
     j.key("fps").value(c.fps);
@@ -149,6 +151,7 @@ int run_calibrate_command(const std::vector<std::string>& args) {
     UtteranceOptions uo;
     std::string track_path, video_path, method_text = "refined", track_format = "auto";
     std::string out_path, dump_path, format_text, estimator_text = "order", avg_text = "mode";
+    std::string reference_text;
     double gain = 0, offset = 0;
     int fps = 0;
     long long face_id = -1;
@@ -177,6 +180,10 @@ int run_calibrate_command(const std::vector<std::string>& args) {
         "gain", po::value(&gain),
         "AU of head_pitch per face height, to turn angles into face heights (default: the "
         "model's head.gain_au_per_face_height, 50000)")(
+        "reference", po::value(&reference_text),
+        "the track's pitch 0: first (the first sample with a pitch, as the paper measures from "
+        "the video's first frame; the default for openface and degrees tracks and videos) or "
+        "zero (as read; the default for track CSVs and .fap streams)")(
         "invert-pitch", po::bool_switch(&invert),
         "the track's pitch is upward positive: negate it")(
         "face-id", po::value(&face_id),
@@ -201,6 +208,15 @@ int run_calibrate_command(const std::vector<std::string>& args) {
         print_usage_error(cl.command, "expected one of --track FILE and --video FILE");
         return kExitTrouble;
     }
+    if (track_path == "-" && (uo.pw_path == "-" || uo.timing_path == "-")) {
+        print_usage_error(cl.command, "expected at most one input on standard input ('-')");
+        return kExitTrouble;
+    }
+    if (*format == ReportFormat::json && (out_path == "-" || dump_path == "-")) {
+        print_usage_error(cl.command, "--format json: the report takes standard output; expected "
+                                      "-o and --dump-track to name files");
+        return kExitTrouble;
+    }
     if (uo.pw_path.empty()) {
         print_usage_error(cl.command, "expected --pw ANNOTATION");
         return kExitTrouble;
@@ -222,6 +238,16 @@ int run_calibrate_command(const std::vector<std::string>& args) {
         print_usage_error(cl.command, fmt::format("--estimator: expected {}, found '{}'",
                                                   choices(amp_estimator_table()), estimator_text));
         return kExitTrouble;
+    }
+    std::optional<TrackReference> reference;
+    if (!reference_text.empty()) {
+        reference = find_track_reference(reference_text);
+        if (!reference) {
+            print_usage_error(cl.command,
+                              fmt::format("--reference: expected {}, found '{}'",
+                                          choices(track_reference_table()), reference_text));
+            return kExitTrouble;
+        }
     }
     auto avg_estimator = find_avg_estimator(avg_text);
     if (!avg_estimator) {
@@ -268,6 +294,7 @@ int run_calibrate_command(const std::vector<std::string>& args) {
         if (vm.count("gain")) settings.gain_au_per_face_height = gain;
         HeadTrack track;
         std::string format_key;
+        TrackReference used = TrackReference::zero;
         if (!track_path.empty()) {
             TrackReadOptions ro;
             ro.format = forced;
@@ -278,6 +305,7 @@ int run_calibrate_command(const std::vector<std::string>& args) {
             TrackFormat read_as = TrackFormat::track;
             track = read_track(input.stream(), input.display_name(), ro, &read_as);
             format_key = track_format_info(read_as).key;
+            used = reference.value_or(default_reference(read_as));
         } else {
 #ifdef FAPGEN_HAVE_VIDEO
             VideoOptions vo;
@@ -294,8 +322,12 @@ int run_calibrate_command(const std::vector<std::string>& args) {
                 for (TrackSample& s : track.samples)
                     if (s.pitch) s.pitch = -*s.pitch;
             format_key = fmt::format("video ({})", method_text);
+            used = reference.value_or(TrackReference::first);
 #endif
         }
+        apply_reference(track, used);
+        const std::string_view reference_key =
+            track_reference_table()[static_cast<std::size_t>(used)].key;
         CalibrationOptions co;
         co.offset = std::llround(offset * kTicksPerSecond);
         co.fps = fps;
@@ -323,9 +355,9 @@ int run_calibrate_command(const std::vector<std::string>& args) {
         if (model_out) model_out->commit();
         if (dump_out) dump_out->commit();
         if (*format == ReportFormat::json)
-            print_json(track, format_key, c, estimator_text, avg_text);
+            print_json(track, format_key, reference_key, c, estimator_text, avg_text);
         else if (!(model_out && model_out->to_stdout()) && !(dump_out && dump_out->to_stdout()))
-            print_text(track, format_key, c, estimator_text, avg_text);
+            print_text(track, format_key, reference_key, c, estimator_text, avg_text);
     } catch (const Error& e) {
         fmt::print(stderr, "{}\n", e.diagnostic());
         return error_exit_status(e);

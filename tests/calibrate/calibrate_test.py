@@ -112,8 +112,20 @@ def case_formats(fapgen, data, work):
         "--dump-track", dump)
     rows = read_dump(dump)
     check(abs(rows[8][1] - 3 * math.pi / 180) < 5e-7, f"--gain: {rows[8][1]}")
+    # A camera tilted by 10 degrees: the first sample is the reference by default, as the
+    # paper measures from the video's first frame; --reference zero keeps the tilt.
+    for reference, tilt in [(None, 0.0), ("zero", 10.0)]:
+        dump = os.path.join(work, f"tilted-{reference}.dump.csv")
+        args = ["--reference", reference] if reference else []
+        run(fapgen, "calibrate", "--track", os.path.join(data, "degrees-tilted.csv"), *args,
+            "--pw", os.path.join(data, "short.pw"), "--timing", os.path.join(data, "short.txt"),
+            "--dump-track", dump)
+        for (t, y), d in zip(read_dump(dump), DEGREES):
+            want = None if d is None else (d + tilt) * math.pi / 180 * 1e5 / GAIN
+            check((y is None) == (want is None) and (y is None or abs(y - want) <= 5e-7),
+                  f"tilted, reference {reference}: {t} s: {y}, want {want}")
     print("formats: track, degrees, openface (face 0 of 2, a failed row a gap), fap; forced "
-          "format; --gain")
+          "format; --gain; --reference")
 
 
 # -------------------------------------------------------------------------------- errors

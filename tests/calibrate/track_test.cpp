@@ -94,6 +94,24 @@ TEST(TrackFormats, OpenFaceTakesTheFaceAskedFor) {
     EXPECT_FALSE(face1.samples[1].pitch);             // success 0
 }
 
+TEST(TrackFormats, ReferenceTheFirstSample) {
+    HeadTrack track;
+    track.samples = {{0, std::nullopt}, {1, 0.25}, {2, 0.5}, {3, std::nullopt}, {4, 0.125}};
+    HeadTrack same = track;
+    apply_reference(same, TrackReference::zero);
+    EXPECT_EQ(*same.samples[2].pitch, 0.5);
+    apply_reference(track, TrackReference::first);
+    EXPECT_FALSE(track.samples[0].pitch);
+    EXPECT_EQ(*track.samples[1].pitch, 0);
+    EXPECT_EQ(*track.samples[2].pitch, 0.25);
+    EXPECT_FALSE(track.samples[3].pitch);
+    EXPECT_EQ(*track.samples[4].pitch, -0.125);
+    EXPECT_EQ(default_reference(TrackFormat::openface), TrackReference::first);
+    EXPECT_EQ(default_reference(TrackFormat::degrees), TrackReference::first);
+    EXPECT_EQ(default_reference(TrackFormat::fap), TrackReference::zero);
+    EXPECT_EQ(default_reference(TrackFormat::track), TrackReference::zero);
+}
+
 struct ErrorCase {
     std::string file, code;
     std::size_t line, column;

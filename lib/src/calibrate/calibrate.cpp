@@ -197,6 +197,16 @@ Calibration calibrate(const HeadTrack& track, const Utterance& utterance, const 
                                    timing_name, track.source, seconds(track_end),
                                    seconds(utterance.end), seconds(options.tolerance)));
 
+    // Bounded work: the frames held are at most kMaxFrames (a track of two samples days apart
+    // is refused, not allocated).
+    constexpr std::int64_t kMaxFrames = 10'000'000;
+    if (clock.first_at_or_after(track_end + 1) > kMaxFrames)
+        throw error_at({track.source, 0, 0}, "", 1, "track-too-long",
+                       fmt::format("expected a track of at most {} frames at {} fps ({:.1f} h), "
+                                   "found one that runs to {:.1f} h",
+                                   kMaxFrames, c.fps,
+                                   static_cast<double>(kMaxFrames) / c.fps / 3600,
+                                   seconds(track_end) / 3600));
     const std::vector<std::optional<double>> head_pitch =
         resample_track(track, clock, options.offset, gain);
     c.frames = head_pitch.size();

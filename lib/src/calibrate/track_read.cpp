@@ -19,7 +19,39 @@ constexpr std::array<TrackFormatInfo, 4> kTrackFormats{{
     {TrackFormat::fap, "fap", "a .fap stream's FAP 48 (head_pitch)"},
 }};
 
+constexpr std::array<TrackReferenceInfo, 2> kReferences{{
+    {TrackReference::zero, "zero", "the track's own 0 (a track CSV, a .fap stream)"},
+    {TrackReference::first, "first",
+     "the first sample with a pitch, as the paper measures from the video's first frame "
+     "(angles from a tracker)"},
+}};
+
 } // namespace
+
+std::span<const TrackReferenceInfo> track_reference_table() {
+    return kReferences;
+}
+
+std::optional<TrackReference> find_track_reference(std::string_view key) {
+    for (const TrackReferenceInfo& r : kReferences)
+        if (r.key == key) return r.reference;
+    return std::nullopt;
+}
+
+TrackReference default_reference(TrackFormat format) {
+    return format == TrackFormat::openface || format == TrackFormat::degrees ? TrackReference::first
+                                                                             : TrackReference::zero;
+}
+
+void apply_reference(HeadTrack& track, TrackReference reference) {
+    if (reference == TrackReference::zero) return;
+    std::optional<double> first;
+    for (TrackSample& s : track.samples) {
+        if (!s.pitch) continue;
+        if (!first) first = *s.pitch;
+        *s.pitch -= *first;
+    }
+}
 
 std::span<const TrackFormatInfo> track_format_table() {
     return kTrackFormats;

@@ -70,6 +70,26 @@ TrackFormat sniff_track_format(std::string_view first_line, const std::string& f
 HeadTrack read_track(std::istream& in, const std::string& file_name,
                      const TrackReadOptions& options, TrackFormat* format_read = nullptr);
 
+// Where a track's pitch 0 is. A tracker's angles are relative to its camera (a tilted camera,
+// or a speaker's habitual posture, adds a constant); the paper measures each frame against
+// the first frame of the video.
+enum class TrackReference : std::uint8_t {
+    zero,  // as read: the track is relative already (a track CSV, a .fap stream)
+    first, // the first sample with a pitch is 0: every pitch minus that one
+};
+
+struct TrackReferenceInfo {
+    TrackReference reference;
+    std::string_view key;
+    std::string_view description;
+};
+std::span<const TrackReferenceInfo> track_reference_table();
+std::optional<TrackReference> find_track_reference(std::string_view key);
+// The reference a format's tracks are read with unless one is asked for: first for angles
+// from a tracker (openface, degrees), zero for the others.
+TrackReference default_reference(TrackFormat format);
+void apply_reference(HeadTrack& track, TrackReference reference);
+
 // ---------------------------------------------------------------------------- calibration
 
 enum class AmpEstimator : std::uint8_t {
@@ -154,7 +174,8 @@ std::vector<std::optional<double>> resample_track(const HeadTrack& track, FrameC
 // files in the error (code track-coverage) when one does not cover the other: the track must
 // have samples from the first syllable's start to the last one's end, and may not run past
 // the timing's end, within `options.tolerance`. Throws fapgen::Error (calibrated-range) when
-// an estimate falls outside the range the model file accepts.
+// an estimate falls outside the range the model file accepts, and (track-too-long) for a
+// track of more than 10,000,000 frames of the clock.
 Calibration calibrate(const HeadTrack& track, const Utterance& utterance, const ModelSettings& base,
                       const CalibrationOptions& options, const std::string& timing_name);
 
