@@ -200,7 +200,7 @@ Calibration calibrate(const HeadTrack& track, const Utterance& utterance, const 
     // Bounded work: the frames held are at most kMaxFrames (a track of two samples days apart
     // is refused, not allocated).
     constexpr std::int64_t kMaxFrames = 10'000'000;
-    if (clock.first_at_or_after(track_end + 1) > kMaxFrames)
+    if (seconds(track_end) * c.fps >= static_cast<double>(kMaxFrames)) // before any product
         throw error_at({track.source, 0, 0}, "", 1, "track-too-long",
                        fmt::format("expected a track of at most {} frames at {} fps ({:.1f} h), "
                                    "found one that runs to {:.1f} h",
