@@ -17,6 +17,7 @@ message(STATUS "fapgen: building fapgen-speak with espeak-ng ${ESPEAK_NG_VERSION
 # Everything but main, for fapgen-speak and its unit tests (tests/speak/); GPL-3 like them.
 add_library(fapgen_speak_parts STATIC
   espeak_speech.cpp
+  plain_text_words.cpp
   syllable_timing.cpp
   timing_output.cpp
   wav_file.cpp)

@@ -4,8 +4,10 @@
 // It links libespeak-ng (GPL-3), so this program is GPL-3 (COPYING-NOTE.md); the fapgen
 // library and the `fapgen` program it uses stay MIT.
 #include "espeak_speech.hpp"
+#include "fapgen/fap/output.hpp"
 #include "fapgen/synth/annotation.hpp"
 #include "fapgen/synth/readings.hpp"
+#include "plain_text_words.hpp"
 #include "syllable_timing.hpp"
 #include "timing_output.hpp"
 #include "wav_file.hpp"
@@ -34,12 +36,16 @@ std::string voice_for(synth::Language language) {
     return language == synth::Language::yue ? "yue-Latn-jyutping" : "cmn-latn-pinyin";
 }
 
+// espeak-ng's speaking rates, in words per minute; 0 keeps the voice's own.
+constexpr int kMinRate = 80, kMaxRate = 450;
+
 struct Options {
     std::string pw;
     std::string text;
     std::string lang = "yue";
     std::string wav;
     std::string format = "textgrid";
+    std::string pw_out; // with --text: the annotation spoken
     int rate = 0;
     bool verbose = false;
 };
@@ -48,13 +54,14 @@ void print_diagnostic(const Diagnostic& d) {
     std::cerr << render(d) << '\n';
 }
 
-// The syllables to speak, in order, from the annotation or the plain text; warnings and notes
-// go to stderr as they are found.
-std::vector<std::string> syllables_to_speak(const Options& o, synth::Language language) {
+// The syllables to speak, in order, from the annotation or the plain text (whose syllables
+// `from_text` receives); warnings and notes go to stderr as they are found.
+std::vector<std::string> syllables_to_speak(const Options& o, synth::Language language,
+                                            std::vector<synth::TextSyllable>& from_text) {
     std::vector<std::string> syllables;
     if (!o.text.empty()) {
-        for (const synth::TextSyllable& s :
-             synth::syllables_from_text(o.text, language, {"<text>", 1, 1}, o.text)) {
+        from_text = synth::syllables_from_text(o.text, language, {"<text>", 1, 1}, o.text);
+        for (const synth::TextSyllable& s : from_text) {
             if (o.verbose && !s.alternatives.empty())
                 std::cerr << fmt::format("<text>:1:{}: note: several readings; used '{}'\n",
                                          s.character.column, s.syllable);
@@ -100,18 +107,43 @@ int run(const Options& o) {
         std::cerr << "fapgen-speak: expected one of --pw FILE or --text TEXT\n";
         return kExitTrouble;
     }
-    std::vector<std::string> syllables = syllables_to_speak(o, *language);
+    if (!o.pw_out.empty() && o.text.empty()) {
+        std::cerr << "fapgen-speak: --pw-out: expected --text TEXT (with --pw, the annotation "
+                     "spoken is that file)\n";
+        return kExitTrouble;
+    }
+    if (o.pw_out == "-") {
+        std::cerr << "fapgen-speak: --pw-out: expected a file, found '-' (standard output "
+                     "carries the timing)\n";
+        return kExitTrouble;
+    }
+    if (o.rate != 0 && (o.rate < kMinRate || o.rate > kMaxRate)) {
+        std::cerr << fmt::format("fapgen-speak: --rate: expected {} to {} words per minute "
+                                 "(espeak-ng's range), or 0 for the voice's own, found {}\n",
+                                 kMinRate, kMaxRate, o.rate);
+        return kExitTrouble;
+    }
+    std::vector<synth::TextSyllable> from_text;
+    std::vector<std::string> syllables = syllables_to_speak(o, *language, from_text);
     if (syllables.empty()) {
         std::cerr << "fapgen-speak: expected syllables to speak, found none\n";
         return kExitFailed;
     }
 
-    SpokenText spoken = text_for_syllables(syllables);
+    // Plain text pauses at its punctuation, where its PWs end.
+    const std::vector<bool> breaks = breaks_in_text(o.text, from_text);
+    SpokenText spoken = text_for_syllables(syllables, breaks);
     Speech speech = speak(spoken.text, voice_for(*language), o.rate);
     std::vector<SpokenSyllable> timed = time_syllables(syllables, spoken, speech);
     const synth::Ticks total = speech.duration();
 
     if (!o.wav.empty()) write_wav_atomically(o.wav, speech.sample_rate, speech.pcm);
+    if (!o.pw_out.empty()) { // complete or not written, before the timing goes out
+        fap::OutputFile pw(o.pw_out);
+        write_plain_text_pw(pw.stream(), plain_text_words(o.text, from_text, breaks, timed),
+                            from_text);
+        pw.commit();
+    }
     std::ostringstream timing;
     format->write(timing, timed, total);
     std::cout << timing.str() << std::flush;
@@ -140,7 +172,11 @@ int main(int argc, char** argv) {
         "pw", po::value(&o.pw),
         "prosodic-word annotation to speak ('-' for stdin); lines with "
         "only TEXT P A take their syllables from the characters")(
-        "text", po::value(&o.text), "plain Chinese text to speak instead of a .pw")(
+        "text", po::value(&o.text),
+        "plain Chinese text to speak instead of a .pw; it pauses at punctuation")(
+        "pw-out", po::value(&o.pw_out),
+        "with --text: write the annotation spoken here, for fapgen synth --pw (a PW between "
+        "punctuation or pauses, (P,A) neutral (0,0))")(
         "lang", po::value(&o.lang)->default_value(o.lang), "yue (Jyutping) or cmn (Pinyin)")(
         "wav", po::value(&o.wav), "write the speech here: 16-bit mono PCM WAV")(
         "timing-format", po::value(&o.format)->default_value(o.format),
@@ -159,10 +195,13 @@ int main(int argc, char** argv) {
         return kExitTrouble;
     }
     if (vm.count("help")) {
-        std::cout << "Usage: fapgen-speak (--pw FILE | --text TEXT) [--lang yue|cmn] [--wav FILE]\n"
+        std::cout << "Usage: fapgen-speak (--pw FILE | --text TEXT [--pw-out FILE]) [--lang "
+                     "yue|cmn] [--wav FILE]\n"
                      "\nSpeaks with espeak-ng and prints the syllable timing on stdout, e.g.\n"
                      "  fapgen-speak --pw vp.pw --wav vp.wav | fapgen synth --pw vp.pw "
-                     "--timing - -o vp.fap\n\n"
+                     "--timing - -o vp.fap\n"
+                     "  fapgen-speak --lang cmn --text 我们今天很高兴 --pw-out s.pw > s.TextGrid "
+                     "&& fapgen synth --lang cmn --pw s.pw --timing s.TextGrid -o s.fap\n\n"
                   << options
                   << "\nfapgen-speak links libespeak-ng and is therefore licensed GPL-3.\n";
         return kExitOk;

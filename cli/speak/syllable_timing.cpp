@@ -16,12 +16,15 @@ bool is_pause(const SpeechEvent& e) {
 
 } // namespace
 
-SpokenText text_for_syllables(const std::vector<std::string>& syllables) {
+SpokenText text_for_syllables(const std::vector<std::string>& syllables,
+                              const std::vector<bool>& pause_after) {
     SpokenText spoken;
-    for (const std::string& s : syllables) {
+    for (std::size_t i = 0; i < syllables.size(); ++i) {
         if (!spoken.text.empty()) spoken.text += ' ';
         spoken.positions.push_back(spoken.text.size() + 1);
-        spoken.text += s;
+        spoken.text += syllables[i];
+        if (i + 1 < syllables.size() && i < pause_after.size() && pause_after[i])
+            spoken.text += ',';
     }
     return spoken;
 }

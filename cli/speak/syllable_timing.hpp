@@ -21,12 +21,14 @@ struct SpokenSyllable {
 };
 
 // The text that speaks `syllables` one word each, and where each begins in it (1-based
-// characters, as espeak-ng counts them); the syllables are ASCII.
+// characters, as espeak-ng counts them); the syllables are ASCII. A comma follows syllable i
+// where `pause_after[i]` is true, so that espeak-ng pauses there (ends a clause).
 struct SpokenText {
     std::string text;
     std::vector<std::size_t> positions;
 };
-SpokenText text_for_syllables(const std::vector<std::string>& syllables);
+SpokenText text_for_syllables(const std::vector<std::string>& syllables,
+                              const std::vector<bool>& pause_after = {});
 
 // Each syllable runs from its WORD event to its word's boundary or pause phoneme ("_|", "_",
 // "_:", ...), so pauses fall between syllables; its phones run from one phoneme event to the

@@ -30,3 +30,10 @@ foreach(case "yue;${example};audacity" "yue;${example};textgrid" "cmn;${text_onl
                    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/pipe_${lang}_${format}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/speak_pipe.cmake)
 endforeach()
+
+# Plain text to a stream: fapgen-speak --text --pw-out, then fapgen synth on its annotation and
+# timing; and the usage errors of --rate and --pw-out.
+add_test(NAME speak.text_pipeline
+         COMMAND ${CMAKE_COMMAND} -DSPEAK=$<TARGET_FILE:fapgen-speak>
+                 -DFAPGEN=$<TARGET_FILE:fapgen> -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/text_pipeline
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/speak_text.cmake)
