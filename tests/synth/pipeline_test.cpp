@@ -119,6 +119,42 @@ TEST(PeakRules, StressedThenFallingThenFirst) {
     EXPECT_EQ(classify_syllable(words[2], 1, "4"), PeakRule::other);
 }
 
+// The head layer's warnings over an annotation timed by Audacity labels.
+std::vector<Diagnostic> head_warnings(const std::string& pw, const std::string& timing) {
+    auto clock = SyllableClock::from_timing(timing_of(timing), "t.txt");
+    const Utterance u = testing::utterance_of(place_all(clock, parse_pw(pw)));
+    SynthesisOptions so;
+    so.layers = {{find_layer("head"), "prosodic"}};
+    std::vector<Diagnostic> warnings;
+    Face face(u, ModelSettings{}, so, [&](const Diagnostic& d) { warnings.push_back(d); });
+    face.render([](const fap::Frame&) {});
+    return warnings;
+}
+
+TEST(Synthesis, SlopeWarningsNameThePWFileAndTheLaterPWsLine) {
+    // The first PW's peak on a 40 ms syllable at the start: no PW before it (there is no PW 0).
+    std::vector<Diagnostic> first =
+        head_warnings("好 1 1 hou2\n天 1 1 tin1\n", "0\t0.04\thou2\n0.04\t0.5\ttin1\n");
+    ASSERT_EQ(first.size(), 1u);
+    EXPECT_EQ(first[0].code, "slope-bound");
+    EXPECT_EQ(render(first[0]).rfind("test.pw:1:1: warning: expected the nod of PW 1 to leave "
+                                     "the rest position within the slope bound",
+                                     0),
+              0u)
+        << render(first[0]);
+    EXPECT_EQ(first[0].source_line, "好 1 1 hou2");
+    // Between two PWs, the second's peak on a 20 ms first syllable: at the second's line.
+    std::vector<Diagnostic> between = head_warnings(
+        "好 1 1 hou2\n天氣 0 0 tin1 hei3\n", "0\t0.4\thou2\n0.4\t0.42\ttin1\n0.42\t0.9\thei3\n");
+    ASSERT_EQ(between.size(), 1u);
+    EXPECT_EQ(render(between[0])
+                  .rfind("test.pw:2:1: warning: expected the nods of PWs 1 and 2 "
+                         "to join within the slope bound",
+                         0),
+              0u)
+        << render(between[0]);
+}
+
 // The Done-when checks over one stream.
 void expect_model_properties(const std::vector<TimedWord>& words, const ModelSettings& settings,
                              const testing::Synthesized& s, int fps) {

@@ -87,10 +87,13 @@ std::optional<Weights> frame_weights(const TrackBlender::Shape& s, FrameClock cl
 
 } // namespace
 
-void TrackBlender::warn(std::string message) const {
+void TrackBlender::warn(const Nod& at, std::string message) const {
     if (!warnings_) return;
     Diagnostic d;
     d.severity = Severity::warning;
+    d.where = at.where;
+    d.source_line = at.source_line;
+    d.span = std::max<std::size_t>(1, at.source_line.find_first_of(" \t"));
     d.code = "slope-bound";
     d.message = std::move(message);
     warnings_(d);
@@ -169,9 +172,21 @@ double TrackBlender::junction(Shape* a, Shape* b) {
         value = best.value;
     } else {
         value = std::min(range.lo, ceiling);
-        warn(fmt::format("expected the nods of PWs {} and {} to join within the slope bound, "
-                         "found their peaks too close to the boundary: a step exceeds it there",
-                         a ? a->nod.word_index + 1 : 0, b ? b->nod.word_index + 1 : 0));
+        // At the later PW's line; PWs are numbered from 1. The first PW has no PW before it,
+        // the last none after it: the stream's rest position is the other side.
+        const Nod& later = b ? b->nod : a->nod;
+        if (a && b)
+            warn(later,
+                 fmt::format("expected the nods of PWs {} and {} to join within the slope bound, "
+                             "found their peaks too close to the boundary: a step exceeds it "
+                             "there",
+                             a->nod.word_index + 1, b->nod.word_index + 1));
+        else
+            warn(later,
+                 fmt::format("expected the nod of PW {} to {} the rest position within "
+                             "the slope bound, found its peak too close to the {} of the "
+                             "speech: a step exceeds it there",
+                             later.word_index + 1, b ? "leave" : "return to", b ? "start" : "end"));
     }
     // Lift a trough next to the junction as far as its arc needs.
     auto lift = [&](Extreme& e, Ticks boundary) {

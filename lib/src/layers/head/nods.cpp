@@ -46,6 +46,8 @@ Nod NodPlanner::plan(const TimedWord& timed) {
     const ProsodicWord& word = timed.word;
     Nod nod;
     nod.word_index = word.index;
+    nod.where = word.where;
+    nod.source_line = word.source_line;
     nod.span = timed.span();
     if (mode_ == HeadMode::random) {
         // Session II: Amp from the union of the ranges, the phase (so the peak time) uniform.

@@ -38,7 +38,9 @@ PeakRule classify_syllable(const ProsodicWord& word, std::size_t syllable,
 
 // One PW's nod: Eq. 1 with its parameters chosen.
 struct Nod {
-    std::size_t word_index = 0;
+    std::size_t word_index = 0; // from 0; messages number PWs from 1
+    SourceLocation where;       // the PW's line in its annotation, for messages
+    std::string source_line;
     Interval span;  // the PW, first syllable start to last syllable end
     double amp = 0; // drawn in [amp_min, amp_max]
     double avg = 0;
@@ -136,7 +138,7 @@ private:
     // still reach its own (the value nearest `target` when only b is present).
     Choice unbiased_junction(const Shape* a, const Shape* b, double lo, double hi, double k,
                              double target) const;
-    void warn(std::string message) const;
+    void warn(const Nod& at, std::string message) const; // at the PW of `at`
     const ModelSettings& settings_;
     FrameClock clock_;
     KnotSink sink_;
