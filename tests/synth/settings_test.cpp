@@ -393,17 +393,25 @@ TEST(Settings, ConflictsAtAKeyTheFileSets) {
     // With a default: at the key the file sets, naming the default.
     expect_problem("[head.point1]\namp_min = 0.06\n", "setting-conflict", 2, 1,
                    "expected head.point1.amp_min <= head.point1.amp_max, found 0.06 > 0.053 "
-                   "(head.point1.amp_max not set in this file)");
+                   "(head.point1.amp_max is the default, 0.053, which this file does not set)");
     expect_problem("[head.random]\n\namp_max = 0.01\n", "setting-conflict", 3, 1,
                    "head.random.amp_min");
     // (0,0.5) is point2's default: point1 may not take it.
     expect_problem("[head.point1]\npleasure = 0\narousal = 0.5\n", "setting-conflict", 3, 1,
                    "head.point1 does not already give");
+    // Read over settings other than the defaults: the value it is read over, not "default".
+    ModelSettings over;
+    over.points[0].amp_max = 0.07;
+    const Diagnostic other = problem_of("[head.point1]\namp_min = 0.08\n", over);
+    EXPECT_EQ(other.where.line, 2u) << render(other);
+    EXPECT_NE(other.message.find("(head.point1.amp_max is 0.07, which this file does not set)"),
+              std::string::npos)
+        << render(other);
     // Both in the file: at the high end.
     expect_problem("[head.point3]\namp_max = 0.08\namp_min = 0.09\n", "setting-conflict", 2, 1,
                    "found 0.09 > 0.08");
     Diagnostic both = problem_of("[head.point3]\namp_max = 0.08\namp_min = 0.09\n");
-    EXPECT_EQ(both.message.find("not set in this file"), std::string::npos) << render(both);
+    EXPECT_EQ(both.message.find("does not set"), std::string::npos) << render(both);
     // With a dotted key: at that key.
     expect_problem("# mine\n\nhead.point2.arousal = 0\n[rng]\nseed = 2\n", "setting-conflict", 3,
                    1);

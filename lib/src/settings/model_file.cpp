@@ -266,7 +266,7 @@ public:
                 [](const Problem& a, const Problem& b) { return a.where < b.where; });
             throw error(first.where, first.code, first.message());
         }
-        if (auto problem = check_settings(settings)) throw conflict(*problem);
+        if (auto problem = check_settings(settings)) throw conflict(*problem, base);
         return settings;
     }
 
@@ -622,8 +622,9 @@ private:
         return false;
     }
 
-    // A relation between settings: at a key the file sets, saying which ones are defaults.
-    Error conflict(const SettingProblem& problem) const {
+    // A relation between settings: at a key the file sets, saying which ones are defaults
+    // (or, read over other settings than the defaults, which ones this file leaves as they are).
+    Error conflict(const SettingProblem& problem, const ModelSettings& base) const {
         const Place* at = nullptr;
         std::vector<std::string> not_here;
         for (const std::string& key : problem.keys) {
@@ -638,10 +639,25 @@ private:
                          fmt::format("{} (this file sets none of {}: the settings it is read "
                                      "over disagree)",
                                      problem.message, fmt::join(problem.keys, ", ")));
-        std::string defaults =
-            not_here.empty() ? std::string()
-                             : fmt::format(" ({} not set in this file)", fmt::join(not_here, ", "));
-        return error(*at, "setting-conflict", problem.message + defaults);
+        std::vector<std::string> others;
+        const ModelSettings defaults;
+        for (const std::string& key : not_here) {
+            const SettingInfo* row = find_setting(key);
+            if (!row) {
+                others.push_back(fmt::format("{}, which this file does not set", key));
+                continue;
+            }
+            const SettingValue value = row->get(base);
+            if (value == row->get(defaults))
+                others.push_back(fmt::format("{} is the default, {}, which this file does not set",
+                                             key, toml_value(value)));
+            else
+                others.push_back(
+                    fmt::format("{} is {}, which this file does not set", key, toml_value(value)));
+        }
+        std::string rest =
+            others.empty() ? std::string() : fmt::format(" ({})", fmt::join(others, "; "));
+        return error(*at, "setting-conflict", problem.message + rest);
     }
 };
 
