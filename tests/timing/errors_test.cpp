@@ -1,6 +1,7 @@
 // Each reader's errors: wrong unit, overlap, non-monotonic, truncated, each at FILE:LINE:COL.
 #include "timing_test_support.hpp"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 namespace fapgen::synth::testing {
@@ -191,6 +192,38 @@ INSTANTIATE_TEST_SUITE_P(
         BadFile{"list_past_latest", "syllable-list", "taai 99999999999 210 1 3 0 0 0.5 0\n",
                 "1:6: error: ", "expected times up to 86400 s"}),
     [](const auto& test) { return std::string(test.param.name); });
+
+// A speech mark with 100,000 extra keys, hexadecimal numbers (a 1 MB line, within the 1 MiB
+// a line may take): each key is checked against the others by hash. Comparing each with every
+// earlier one took 20 s of CPU (the line in a Polly file, read by fapgen synth); now 0.1 s.
+std::string polly_mark_with_keys(std::size_t extra, bool repeat_last) {
+    std::string line = "{\"time\":0,\"type\":\"word\",\"value\":\"taai3\"";
+    for (std::size_t k = 0; k < extra; ++k)
+        line += fmt::format(",\"{:x}\":1", repeat_last && k + 1 == extra ? 0 : k);
+    line += "}\n";
+    return line;
+}
+
+TEST(PollyKeys, AHundredThousandKeysOnOneLineRead) {
+    const std::string marks = polly_mark_with_keys(100'000, false) +
+                              "{\"time\":400,\"type\":\"word\",\"value\":\"ping4\"}\n"
+                              "{\"time\":800,\"type\":\"viseme\",\"value\":\"sil\"}\n";
+    const Timing t = read_text(marks, "keys.marks", std::string_view("polly"));
+    EXPECT_EQ(spans(t, false),
+              (std::vector<Span>{{0, 4'000'000, "taai3"}, {4'000'000, 8'000'000, "ping4"}}));
+}
+
+TEST(PollyKeys, ARepeatedKeyAmongAHundredThousandIsFoundWhereItRepeats) {
+    const std::string line = polly_mark_with_keys(100'000, true);
+    // The repeated key "0" is the last one.
+    const std::size_t column = line.rfind("\"0\"") + 1;
+    const std::string rendered =
+        error_of([&] { read_text(line, "keys.marks", std::string_view("polly")); });
+    EXPECT_EQ(rendered.rfind("keys.marks:1:" + std::to_string(column) + ": error: ", 0), 0u)
+        << rendered.substr(0, 200);
+    EXPECT_NE(rendered.find("expected each key once, found \"0\" again"), std::string::npos)
+        << rendered.substr(0, 200);
+}
 
 } // namespace
 } // namespace fapgen::synth::testing
