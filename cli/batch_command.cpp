@@ -1,6 +1,7 @@
 // fapgen batch: the utterances of a manifest, each exactly a `fapgen synth`, on several threads,
 // and a shard of them for a scheduler that spreads a corpus over machines (docs/batch.md).
 #include "command.hpp"
+#include "fapgen/fap/text_input.hpp"
 #include "fapgen/synth/batch.hpp"
 #include "input.hpp"
 #include "options.hpp"
@@ -76,12 +77,6 @@ JobReport run_job(const SynthJob& job) {
     return r;
 }
 
-std::string read_all(std::istream& in) {
-    std::ostringstream text;
-    text << in.rdbuf();
-    return std::move(text).str();
-}
-
 int run_batch_command(const std::vector<std::string>& args) {
     CommandLine cl{
         "batch", "fapgen batch MANIFEST [-j N] [--shard K/N] [--quiet]",
@@ -134,8 +129,14 @@ int run_batch_command(const std::vector<std::string>& args) {
     InputFile input(manifest_path); // std::runtime_error naming it: exit 2 in main()
     const std::string folder =
         manifest_path == "-" ? "" : std::filesystem::path(manifest_path).parent_path().string();
-    const Manifest manifest =
-        parse_manifest(read_all(input.stream()), input.display_name(), folder);
+    std::string text;
+    try {
+        text = fap::read_whole_text(input.stream(), input.display_name());
+    } catch (const Error& e) {
+        fmt::print(stderr, "{}\n", e.diagnostic());
+        return kExitTrouble;
+    }
+    const Manifest manifest = parse_manifest(text, input.display_name(), folder);
     if (!manifest.errors.empty()) {
         for (std::size_t i = 0; i < manifest.errors.size() && i < kShownManifestErrors; ++i)
             fmt::print(stderr, "{}\n", manifest.errors[i]);

@@ -1,6 +1,7 @@
 // fapgen validate | info | convert | diff: the commands that rest on the format layer alone.
 #include "command.hpp"
 #include "fapgen/fap/compare.hpp"
+#include "fapgen/fap/diagnostic.hpp"
 #include "fapgen/fap/json.hpp"
 #include "fapgen/fap/output.hpp"
 #include "fapgen/fap/reader.hpp"
@@ -14,6 +15,7 @@
 #include <bitset>
 #include <charconv>
 #include <cmath>
+#include <ext/stdio_filebuf.h>
 #include <fmt/format.h>
 #include <map>
 #include <optional>
@@ -21,6 +23,10 @@
 
 namespace fapgen::cli {
 namespace {
+
+// Frames convert writes at most unless --max-frames says otherwise: 111 hours at 25 fps, and
+// at most 1.4 GB of frames the input skips (an empty frame takes 140 bytes).
+constexpr std::int64_t kConvertMaxFrames = 10'000'000;
 
 using fap::Deviation;
 using fap::JsonWriter;
@@ -339,19 +345,24 @@ int run_convert_command(const std::vector<std::string>& args) {
                    "kept; decimals are rounded to the nearest integer. With --target, writes the "
                    "form that player needs: FAPs 1 and 2 kept as 4 and 6 fields for xface, greta "
                    "and visage, as one token each for vreng and greta-java ('all' is the "
-                   "default form). The output file is complete or not written at all."};
+                   "default form). The output file is complete or not written at all. A header "
+                   "announcing 1000000000 frames (\"until the stream ends\") is written with "
+                   "the count of frames the file holds; a stream whose output would pass "
+                   "--max-frames is refused before anything is written."};
     std::string in_path, out_path, target_text;
+    std::int64_t max_frames = 0;
     cl.options.add_options()("output,o", po::value(&out_path)->default_value("-"),
                              "output file ('-' is standard output)")(
         "target", po::value(&target_text),
         fmt::format("write the form these players need: {}", target_choices()).c_str())(
         "verbose,v", "also print what the reader warned about")("quiet,q", "no progress line")(
         "in", po::value(&in_path), "input stream ('-' is standard input)");
+    add_max_frames_option(cl, max_frames, kConvertMaxFrames, "write");
     cl.positional.add("in", 1);
     po::variables_map vm;
     if (auto exit = parse_command_line(cl, args, vm)) return *exit;
     auto target = parse_target(cl.command, target_text);
-    if (!target) return kExitTrouble;
+    if (!target || !check_max_frames(cl.command, max_frames)) return kExitTrouble;
     if (in_path.empty()) {
         print_usage_error(cl.command, "expected an input FILE");
         return kExitTrouble;
@@ -360,6 +371,7 @@ int run_convert_command(const std::vector<std::string>& args) {
     const bool quiet = vm.count("quiet") > 0;
     InputFile input(in_path);
     fap::WriteReport report;
+    std::optional<std::int64_t> open_count_written; // frames written under an open count
     try {
         Progress progress(input.display_name(), regular_file_size(in_path), ProgressUnit::bytes,
                           quiet);
@@ -369,18 +381,64 @@ int run_convert_command(const std::vector<std::string>& args) {
             progress.clear();
             fmt::print(stderr, "{}\n", d);
         });
-        fap::OutputFile output(out_path);
-        fap::Writer writer(output.stream(), reader.header(), fap::WriteOptions{target->player});
-        while (auto frame = reader.next())
-            writer.write(*frame);
-        progress.finish();
-        report = writer.finish();
-        output.commit();
+        // Every frame up to the count is written, skipped ones filled: a count past the limit is
+        // refused at the header, and an open count ("until the stream ends") at the first frame
+        // past the limit, before the output is committed.
+        const fap::Header& header = reader.header();
+        const bool open_count = header.frame_count == fap::kMaxFrameCount;
+        if (!open_count && header.frame_count > max_frames)
+            throw error_at(reader.frame_count_location(), reader.header_source_line(),
+                           fmt::format("{}", header.frame_count).size(), "too-many-frames",
+                           fmt::format("expected at most {} frames to write (--max-frames), "
+                                       "found a header announcing {}",
+                                       max_frames, header.frame_count));
+        std::int64_t frames_out = 0;
+        auto convert_frames = [&](std::ostream& out) {
+            fap::Writer writer(out, header, fap::WriteOptions{target->player});
+            while (auto frame = reader.next()) {
+                if (frame->index >= max_frames)
+                    throw frame_limit_error(reader.frame_location(), reader.frame_source_line(),
+                                            frame->index, max_frames, header.frame_rate, "write");
+                writer.write(*frame);
+                frames_out = frame->index + 1;
+            }
+            progress.finish();
+            report = writer.finish();
+        };
+        if (!open_count) {
+            fap::OutputFile output(out_path);
+            convert_frames(output.stream());
+            output.commit();
+        } else {
+            // The frames wait in a temporary until their count is known; then the header with
+            // that count, and the frames after it.
+            __gnu_cxx::stdio_filebuf<char> frames(unnamed_temporary(out_path),
+                                                  std::ios::in | std::ios::out | std::ios::binary,
+                                                  1 << 16);
+            std::ostream body(&frames);
+            convert_frames(body);
+            body.flush();
+            if (!body)
+                throw std::runtime_error(fmt::format("{}: cannot write the frames", out_path));
+            fap::Header written = header;
+            const std::size_t announced = fap::header_line(written).size();
+            written.frame_count = frames_out;
+            fap::OutputFile output(out_path);
+            output.stream() << fap::header_line(written);
+            output.append_from(frames.fd(), static_cast<std::int64_t>(announced));
+            output.commit();
+            open_count_written = frames_out;
+        }
     } catch (const Error& e) {
         fmt::print(stderr, "{}\n", e.diagnostic());
         return error_exit_status(e);
     }
     const std::string& in = input.display_name();
+    if (open_count_written)
+        fmt::print(stderr,
+                   "{}: warning: the header announces {} frames (\"until the stream ends\"); "
+                   "written with a count of {}, up to the file's last frame\n",
+                   in, fap::kMaxFrameCount, *open_count_written);
     if (report.version_changed) fmt::print(stderr, "{}: note: version written as 2.1\n", in);
     if (report.name_changed)
         fmt::print(stderr, "{}: note: spaces in the name written as '_'\n", in);

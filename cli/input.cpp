@@ -2,6 +2,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <fcntl.h>
 #include <filesystem>
 #include <fmt/format.h>
 #include <iostream>
@@ -34,6 +35,25 @@ InputFile::InputFile(const std::string& path) {
     if (!*file_)
         throw std::runtime_error(fmt::format("{}: cannot open: {}", path, std::strerror(errno)));
     stream_ = file_.get();
+}
+
+int unnamed_temporary(const std::string& out_path) {
+    std::error_code ec;
+    const bool beside = out_path != "-" && (!std::filesystem::exists(out_path, ec) ||
+                                            std::filesystem::is_regular_file(out_path, ec));
+    std::filesystem::path dir = beside ? std::filesystem::path(out_path).parent_path()
+                                       : std::filesystem::temp_directory_path();
+    if (dir.empty()) dir = ".";
+    int fd = ::open(dir.c_str(), O_TMPFILE | O_RDWR, 0600);
+    if (fd >= 0) return fd;
+    std::string pattern = (dir / "fapgen-frames.XXXXXX").string();
+    fd = ::mkstemp(pattern.data());
+    if (fd < 0)
+        throw std::runtime_error(
+            fmt::format("{}: cannot create a temporary file for the frames: {}", out_path,
+                        std::strerror(errno)));
+    ::unlink(pattern.c_str());
+    return fd;
 }
 
 } // namespace fapgen::cli

@@ -26,4 +26,10 @@ private:
     std::string name_;
 };
 
+// An unnamed temporary file for frames whose count is not known yet: beside `out_path` (so
+// that a full disk shows there), or in the temporary directory for standard output and
+// special files. It is gone when closed, whatever happens. Throws std::runtime_error naming
+// `out_path`.
+int unnamed_temporary(const std::string& out_path);
+
 } // namespace fapgen::cli

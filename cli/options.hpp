@@ -4,6 +4,7 @@
 #include "fapgen/fap/diagnostic.hpp"
 
 #include <boost/program_options.hpp>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -36,6 +37,18 @@ int error_exit_status(const Error& e);
 
 // `fapgen CMD: message` on stderr.
 void print_usage_error(std::string_view command, std::string_view message);
+
+// --max-frames N: the most frames a command keeps or writes of a stream, so that its work
+// follows the frames a file holds and not the count its header announces (docs/fap-format.md,
+// "Work and limits"). Adds the option with `fallback` as its default.
+void add_max_frames_option(CommandLine& cl, std::int64_t& max_frames, std::int64_t fallback,
+                           std::string_view what);
+// False, with a usage error, for a limit below 1 or past the format's 1,000,000,000 frames.
+bool check_max_frames(std::string_view command, std::int64_t max_frames);
+// The error for a frame past the limit: at its frame number, naming the option.
+Error frame_limit_error(const SourceLocation& where, const std::string& source_line,
+                        std::int64_t frame, std::int64_t max_frames, double fps,
+                        std::string_view what);
 
 enum class ReportFormat { text, json };
 // Adds `--format text|json` to the options.

@@ -185,7 +185,7 @@ int run_plot_command(const std::vector<std::string>& args) {
     }
     const bool with_utterance = !uo.pw_path.empty() || !uo.timing_path.empty();
     if (with_utterance)
-        if (auto exit = check_utterance_options(cl.command, uo)) return *exit;
+        if (auto exit = check_utterance_options(cl.command, uo, stream_path)) return *exit;
     auto language = parse_language(cl.command, uo.lang);
     if (!language) return kExitTrouble;
     try {

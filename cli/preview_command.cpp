@@ -2,6 +2,7 @@
 #include "command.hpp"
 #include "fapgen/fap/output.hpp"
 #include "fapgen/fap/reader.hpp"
+#include "fapgen/fap/text_input.hpp"
 #include "fapgen/synth/plot.hpp"
 #include "fapgen/synth/preview.hpp"
 #include "fapgen/synth/view.hpp"
@@ -22,13 +23,12 @@ using namespace fapgen::synth;
 
 namespace {
 
-// The bytes of a file, or std::runtime_error naming it.
+// The bytes of a file, at most fap::kMaxWholeFileBytes; std::runtime_error naming it when it
+// cannot be opened.
 std::string read_bytes(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
     if (!in) throw std::runtime_error(fmt::format("cannot open '{}'", path));
-    std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    if (in.bad()) throw std::runtime_error(fmt::format("cannot read '{}'", path));
-    return bytes;
+    return fap::read_whole(in, path);
 }
 
 int run_preview_command(const std::vector<std::string>& args) {
@@ -67,7 +67,7 @@ int run_preview_command(const std::vector<std::string>& args) {
     }
     const bool with_utterance = !uo.pw_path.empty() || !uo.timing_path.empty();
     if (with_utterance)
-        if (auto exit = check_utterance_options(cl.command, uo)) return *exit;
+        if (auto exit = check_utterance_options(cl.command, uo, stream_path)) return *exit;
     auto language = parse_language(cl.command, uo.lang);
     if (!language) return kExitTrouble;
     try {

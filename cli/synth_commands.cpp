@@ -12,6 +12,7 @@
 #include "fapgen/synth/settings.hpp"
 #include "fapgen/synth/timing.hpp"
 #include "fapgen/synth/timing_input.hpp"
+#include "fapgen/synth/view.hpp" // kViewMaxFrames
 #include "input.hpp"
 #include "options.hpp"
 #include "progress.hpp"
@@ -517,19 +518,21 @@ int run_analyze_command(const std::vector<std::string>& args) {
                    "its bilabials close, and whether the long pauses close the mouth."};
     UtteranceOptions uo;
     std::string stream_path, format_text;
+    std::int64_t max_frames = 0;
     uo.add(cl);
     add_format_option(cl, format_text);
+    add_max_frames_option(cl, max_frames, kViewMaxFrames, "keep");
     cl.options.add_options()("stream", po::value(&stream_path), "the .fap stream to measure");
     cl.positional.add("stream", 1);
     po::variables_map vm;
     if (auto exit = parse_command_line(cl, args, vm)) return *exit;
     auto format = parse_format(cl.command, format_text);
-    if (!format) return kExitTrouble;
+    if (!format || !check_max_frames(cl.command, max_frames)) return kExitTrouble;
     if (stream_path.empty()) {
         print_usage_error(cl.command, "expected a STREAM to analyze");
         return kExitTrouble;
     }
-    if (auto exit = check_utterance_options(cl.command, uo)) return *exit;
+    if (auto exit = check_utterance_options(cl.command, uo, stream_path)) return *exit;
     auto language = parse_language(cl.command, uo.lang);
     if (!language) return kExitTrouble;
     try {
@@ -547,6 +550,10 @@ int run_analyze_command(const std::vector<std::string>& args) {
         std::vector<MouthFrame> mouth;
         while (auto frame = reader.next()) {
             if (frame->index < 0) continue;
+            // A frame numbered past the limit is refused before anything is kept for it.
+            if (frame->index >= max_frames)
+                throw frame_limit_error(reader.frame_location(), reader.frame_source_line(),
+                                        frame->index, max_frames, header.frame_rate, "measure");
             auto k = static_cast<std::size_t>(frame->index);
             if (k >= head_pitch.size()) head_pitch.resize(k + 1);
             if (frame->mask.test(fap::kHeadPitchFap))

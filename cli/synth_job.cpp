@@ -3,6 +3,7 @@
 #include "fapgen/fap/output.hpp"
 #include "fapgen/fap/writer.hpp"
 #include "fapgen/synth/pipeline.hpp"
+#include "input.hpp"
 #include "progress.hpp"
 
 #include <algorithm>
@@ -28,28 +29,6 @@ namespace {
 // fap::OutputFile reads the umask by setting it and putting it back, and the umask belongs to
 // the process: two jobs creating their outputs at once could leave it at 0.
 std::mutex output_creation;
-
-// An unnamed temporary file for the frames while their count is unknown: beside `out_path`
-// (so that a full disk shows there), or in the temporary directory for standard output and
-// special files. It is gone when closed, whatever happens.
-int unnamed_temporary(const std::string& out_path) {
-    std::error_code ec;
-    const bool beside = out_path != "-" && (!std::filesystem::exists(out_path, ec) ||
-                                            std::filesystem::is_regular_file(out_path, ec));
-    std::filesystem::path dir = beside ? std::filesystem::path(out_path).parent_path()
-                                       : std::filesystem::temp_directory_path();
-    if (dir.empty()) dir = ".";
-    int fd = ::open(dir.c_str(), O_TMPFILE | O_RDWR, 0600);
-    if (fd >= 0) return fd;
-    std::string pattern = (dir / "fapgen-frames.XXXXXX").string();
-    fd = ::mkstemp(pattern.data());
-    if (fd < 0)
-        throw std::runtime_error(
-            fmt::format("{}: cannot create a temporary file for the frames: {}", out_path,
-                        std::strerror(errno)));
-    ::unlink(pattern.c_str());
-    return fd;
-}
 
 // Synthesis as the PWs arrive (docs/streaming.md): each PW's frames are made as soon as every
 // layer has them final. The header's frame count is known only at the end, so the frames go

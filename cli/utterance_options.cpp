@@ -8,9 +8,11 @@
 #include "input.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 namespace fapgen::cli {
 
@@ -125,7 +127,23 @@ std::optional<double> UtteranceSource::share_read() {
 }
 
 // Usage checks shared by synth and analyze; returns an exit status on trouble.
-std::optional<int> check_utterance_options(std::string_view command, const UtteranceOptions& o) {
+std::optional<int> check_utterance_options(std::string_view command, const UtteranceOptions& o,
+                                           std::string_view stream_path) {
+    const std::array<std::pair<std::string_view, std::string_view>, 4> inputs{{
+        {"STREAM", stream_path},
+        {"--pw", o.pw_path},
+        {"--timing", o.timing_path},
+        {"--model", o.model_path},
+    }};
+    std::vector<std::string_view> from_stdin;
+    for (const auto& [name, path] : inputs)
+        if (path == "-") from_stdin.push_back(name);
+    if (from_stdin.size() > 1) {
+        print_usage_error(command, fmt::format("expected at most one input to be '-', found {} "
+                                               "(standard input can be read once)",
+                                               fmt::join(from_stdin, " and ")));
+        return kExitTrouble;
+    }
     if (o.pw_path.empty() && o.timing_path.empty()) { // a syllable list needs no --pw
         print_usage_error(command, "expected --pw ANNOTATION, or a --timing that carries its "
                                    "own (the syllable-list format)");

@@ -76,6 +76,9 @@ private:
 
 // Usage checks shared by the commands that read an utterance; returns an exit status on
 // trouble.
-std::optional<int> check_utterance_options(std::string_view command, const UtteranceOptions& o);
+// Standard input ('-') can be read once: named for two of the inputs (the STREAM, when the
+// command reads one, --pw, --timing, --model) it is a usage error naming both.
+std::optional<int> check_utterance_options(std::string_view command, const UtteranceOptions& o,
+                                           std::string_view stream_path = {});
 
 } // namespace fapgen::cli

@@ -8,6 +8,7 @@ add_library(fap
   src/statistics.cpp
   src/stream.cpp
   src/table.cpp
+  src/text_input.cpp
   src/utf8.cpp
   src/writer.cpp)
 add_library(fapgen::fap ALIAS fap)

@@ -111,6 +111,12 @@ public:
         while (pending_)
             advance();
     }
+    // Whether the file holds frame `index` (after at(index)).
+    bool holds(std::int64_t index) const { return pending_ && pending_->index == index; }
+    // The index of the next frame the file holds, at or after the last one asked for.
+    std::optional<std::int64_t> upcoming() const {
+        return pending_ ? std::optional(pending_->index) : std::nullopt;
+    }
 
 private:
     void advance() { pending_ = ahead_ ? ahead_->next() : reader_.next(); }
@@ -217,23 +223,46 @@ std::optional<std::int64_t> StreamComparer::b_index(std::int64_t position) const
     return j;
 }
 
+std::int64_t StreamComparer::first_position_showing(std::int64_t b_frame, std::int64_t from) const {
+    const Header &a = result_.a, &b = result_.b;
+    if (a.frame_rate == b.frame_rate) return std::max(b_frame, from);
+    auto shows = [&](std::int64_t position) {
+        return static_cast<std::int64_t>(std::floor(
+                   static_cast<double>(position) * b.frame_rate / a.frame_rate + 1e-9)) >= b_frame;
+    };
+    // An estimate from the rates, then corrected to the exact first position b_index() gives.
+    auto i = static_cast<std::int64_t>(
+        std::ceil(static_cast<double>(b_frame) * a.frame_rate / b.frame_rate));
+    i = std::max(i, from);
+    while (i > from && shows(i - 1))
+        --i;
+    while (!shows(i))
+        ++i;
+    return i;
+}
+
 void StreamComparer::compare(std::int64_t position, const Frame& a, const Frame& b) {
-    ++result_.frames_compared;
+    compare(position, a, b, 1);
+}
+
+void StreamComparer::compare(std::int64_t position, const Frame& a, const Frame& b,
+                             std::int64_t count) {
+    result_.frames_compared += count;
     for (int fap = 1; fap <= kFapCount; ++fap) {
         FapDifference& d = result_.faps[static_cast<std::size_t>(fap)];
         const bool on_a = a.mask.test(fap), on_b = b.mask.test(fap);
         if (on_a != on_b) {
-            (on_a ? d.mask_only_a : d.mask_only_b)++;
+            (on_a ? d.mask_only_a : d.mask_only_b) += count;
             if (d.first_mask < 0) d.first_mask = position;
             continue;
         }
         if (!on_a) continue;
         const double diff = field_difference(a, b, fap);
         d.max = std::max(d.max, diff);
-        d.sum_squares += diff * diff;
-        ++d.compared;
+        d.sum_squares += count == 1 ? diff * diff : diff * diff * static_cast<double>(count);
+        d.compared += count;
         if (diff > result_.tolerances.of(fap)) {
-            ++d.beyond;
+            d.beyond += count;
             if (d.first_beyond < 0) d.first_beyond = position;
         }
     }
@@ -247,12 +276,31 @@ StreamDifference compare_streams(Reader& a, Reader& b, const Tolerances& toleran
     if (read_ahead) ahead.emplace(b);
     FrameCursor ca(a), cb(b, ahead ? &*ahead : nullptr);
     const Frame none;
-    for (std::int64_t i = 0; i < comparer.positions(); ++i) {
+    const std::int64_t positions = comparer.positions();
+    const bool same_rate = ha.frame_rate == hb.frame_rate;
+    for (std::int64_t i = 0; i < positions;) {
         const std::optional<std::int64_t> j = comparer.b_index(i);
         if (!j) break;
         const Frame& fa = i < ha.frame_count ? ca.at(i) : none;
         const Frame& fb = *j < hb.frame_count ? cb.at(*j) : none;
-        comparer.compare(i, fa, fb);
+        // Where A has no frame, the positions up to A's next frame that show the same frame of
+        // B (an empty one up to B's next frame, or the same one of B's) compare alike: they are
+        // counted at once, so that the work follows the frames the files hold, not the counts
+        // their headers announce.
+        std::int64_t run = 1;
+        if (!(i < ha.frame_count && ca.holds(i))) {
+            std::int64_t end = positions;
+            if (const auto na = ca.upcoming()) end = std::min(end, *na);
+            if (*j < hb.frame_count && cb.holds(*j))
+                end = std::min(end, comparer.first_position_showing(*j + 1, i + 1));
+            else if (const auto nb = cb.upcoming())
+                end = std::min(end, comparer.first_position_showing(*nb, i + 1));
+            else if (!same_rate) // where the comparison stops
+                end = std::min(end, comparer.first_position_showing(hb.frame_count, i + 1));
+            run = std::max<std::int64_t>(end - i, 1);
+        }
+        comparer.compare(i, fa, fb, run);
+        i += run;
     }
     ca.drain(); // a malformed tail is trouble even past the compared range
     cb.drain();

@@ -215,12 +215,15 @@ struct Reader::Impl {
     bool at_eof = false;
     bool ended_without_newline = false;
     std::size_t header_line = 0;
+    std::string header_text;      // the header line
+    std::size_t count_column = 0; // of its frame count
     std::size_t skip = 0; // bytes at the start of `line` that are not content (a byte-order mark)
     bool byte_order_mark = false; // the file starts with one
 
     std::int64_t index_base = 0;      // 1 when the file numbers frames from 1
     std::int64_t previous_index = -1; // last frame read
     std::size_t previous_line = 0;    // its data line
+    std::size_t previous_column = 0;  // and the column of its frame number there
     bool finished = false;
 
     Impl(std::istream& stream, std::string name, DiagnosticSink s)
@@ -456,6 +459,8 @@ struct Reader::Impl {
                  fmt::format("expected a frame count from 0 to {}, found {}", kMaxFrameCount,
                              count.text));
         header.frame_count = *frames;
+        header_text = line;
+        count_column = count.column;
 
         const Token& first_name = t[1];
         const Token& last_name = t[t.size() - 3];
@@ -604,6 +609,7 @@ struct Reader::Impl {
         frame.index = index;
         previous_index = index;
         previous_line = line_number;
+        previous_column = 1;
         return true;
     }
 
@@ -672,6 +678,7 @@ struct Reader::Impl {
         frame.index = index;
         previous_index = index;
         previous_line = line_number;
+        previous_column = number.column;
     }
 
     std::optional<Frame> next() {
@@ -740,6 +747,22 @@ const std::array<DeviationSeen, kDeviationCount>& Reader::deviations() const {
 
 const std::string& Reader::file_name() const {
     return impl_->file;
+}
+
+SourceLocation Reader::frame_location() const {
+    return {impl_->file, impl_->previous_line, impl_->previous_column};
+}
+
+const std::string& Reader::frame_source_line() const {
+    return impl_->line;
+}
+
+SourceLocation Reader::frame_count_location() const {
+    return {impl_->file, impl_->header_line, impl_->count_column};
+}
+
+const std::string& Reader::header_source_line() const {
+    return impl_->header_text;
 }
 
 } // namespace fapgen::fap

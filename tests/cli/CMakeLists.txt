@@ -11,6 +11,16 @@ foreach(case ${fap_cli_cases})
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/fap_cli.cmake)
 endforeach()
 
+# Work bounded by the input (bounded_input.sh): streams announcing far more frames than they
+# hold, endless and binary input, standard input named twice; each under a memory limit.
+foreach(case header-count endless-input stdin-twice)
+  add_test(NAME cli.bounded.${case}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bounded_input.sh $<TARGET_FILE:fapgen>
+                   ${PROJECT_SOURCE_DIR}/examples ${CMAKE_CURRENT_BINARY_DIR}/work/bounded-${case}
+                   "${FAPGEN_SANITIZE}" ${case})
+  set_tests_properties(cli.bounded.${case} PROPERTIES TIMEOUT 300)
+endforeach()
+
 # The progress line: its text for given figures and widths, and when it is drawn and erased
 # (unit tests on a fake terminal and clock).
 add_executable(cli_progress_tests progress_test.cpp ${PROJECT_SOURCE_DIR}/cli/progress.cpp)

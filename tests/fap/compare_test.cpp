@@ -8,6 +8,7 @@
 #include <cmath>
 #include <fmt/format.h>
 #include <gtest/gtest.h>
+#include <map>
 #include <random>
 #include <sstream>
 #include <streambuf>
@@ -282,6 +283,61 @@ TEST(CompareStreams, ReadingBAheadGivesTheSameResultAndTheSameError) {
         SCOPED_TRACE(trial);
         EXPECT_EQ(outcome(a, b, true), outcome(a, b, false));
     }
+}
+
+// A head_pitch stream of `count` frames holding `values` at some of them (frame -> value);
+// `dense` writes every other frame too, with nothing masked, as a frame the file skips means.
+std::string sparse_stream(std::int64_t count, const std::map<std::int64_t, int>& values, double fps,
+                          bool dense) {
+    std::string text = fmt::format("2.1 s {} {}\n", fps, count);
+    const std::string empty_mask = test::mask_line(Mask{});
+    for (std::int64_t i = 0; i < count; ++i) {
+        auto v = values.find(i);
+        if (v != values.end())
+            text += test::mask_line({kPitch}) + fmt::format("\n{} {}\n", i, v->second);
+        else if (dense)
+            text += empty_mask + fmt::format("\n{}\n", i);
+    }
+    return text;
+}
+
+TEST(CompareStreams, SkippedStretchesCompareAsTheEmptyFramesTheyStandFor) {
+    // Streams with long skipped stretches, at equal and at different rates, give the figures
+    // of the same streams with every skipped frame written out empty (which the comparison
+    // visits one by one): frames compared, and every FAP's figures.
+    std::mt19937 rng(5);
+    for (int trial = 0; trial < 40; ++trial) {
+        const auto count_a = static_cast<std::int64_t>(1 + rng() % 400);
+        const auto count_b = static_cast<std::int64_t>(1 + rng() % 400);
+        std::map<std::int64_t, int> va, vb;
+        for (int k = 0; k < 6; ++k) {
+            va[rng() % count_a] = static_cast<int>(rng() % 50);
+            vb[rng() % count_b] = static_cast<int>(rng() % 50);
+        }
+        // Frame 0 present (a file whose first frame is 1 is read as numbered from 1), and the
+        // last one (a closed count ends with its last frame).
+        va[0] = va[count_a - 1] = 1;
+        vb[0] = vb[count_b - 1] = 1;
+        const double fps_b = trial % 3 == 0 ? 10 : trial % 3 == 1 ? 60 : 25;
+        SCOPED_TRACE(trial);
+        EXPECT_EQ(outcome(sparse_stream(count_a, va, 25, false),
+                          sparse_stream(count_b, vb, fps_b, false), false),
+                  outcome(sparse_stream(count_a, va, 25, true),
+                          sparse_stream(count_b, vb, fps_b, true), false));
+    }
+}
+
+TEST(CompareStreams, WorkFollowsTheFramesPresentNotTheHeadersCount) {
+    // 999,999,999 frames announced, two present: compared without visiting the rest.
+    const std::map<std::int64_t, int> a{{0, 5}, {999'999'998, 7}}, b{{0, 5}, {999'999'998, 9}};
+    std::istringstream in_a(sparse_stream(999'999'999, a, 25, false)),
+        in_b(sparse_stream(999'999'999, b, 25, false));
+    Reader ra(in_a, "a.fap"), rb(in_b, "b.fap");
+    const StreamDifference d = compare_streams(ra, rb, Tolerances::uniform(0));
+    EXPECT_EQ(d.frames_compared, 999'999'999);
+    EXPECT_EQ(d.of(kPitch).compared, 2);
+    EXPECT_EQ(d.of(kPitch).max, 2.0);
+    EXPECT_EQ(d.of(kPitch).first_beyond, 999'999'998);
 }
 
 } // namespace

@@ -1,3 +1,4 @@
+#include "fapgen/fap/text_input.hpp"
 #include "fapgen/synth/batch.hpp"
 #include "fapgen/synth/timing.hpp"
 
@@ -190,6 +191,11 @@ private:
             return;
         }
         case ManifestKey::model:
+            // Every job would read standard input, at once, and the manifest may be it.
+            if (value == "-")
+                throw error(f, "manifest-stdin",
+                            "expected a model settings file, found '-' (the jobs of a batch "
+                            "run at once, and none reads standard input)");
             e.model = resolve(folder_, value);
             return;
         case ManifestKey::fps: {
@@ -301,6 +307,7 @@ Manifest parse_manifest(std::string_view text, const std::string& name, const st
         if (first == std::string_view::npos || line[first] == '#') continue;
         const std::size_t ordinal = m.utterance_lines++;
         try {
+            fap::check_line(line, name, line_number);
             PathFields p;
             m.entries.push_back(LineParser(name, folder, line_number, line).parse(ordinal, p));
             paths.push_back(std::move(p));

@@ -73,12 +73,6 @@ std::string format_seconds(Ticks ticks) {
     return out + "." + digits;
 }
 
-bool read_line(std::istream& in, std::string& line) {
-    if (!std::getline(in, line)) return false;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    return true;
-}
-
 std::string lower(std::string_view s) {
     std::string out(s);
     for (char& c : out)

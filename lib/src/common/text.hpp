@@ -31,7 +31,4 @@ std::string format_seconds(Ticks ticks);
 std::string lower(std::string_view s);
 std::string upper(std::string_view s);
 
-// Reads a line without its LF or CRLF; false at the end of the stream.
-bool read_line(std::istream& in, std::string& line);
-
 } // namespace fapgen::synth::text

@@ -1,6 +1,7 @@
 #include "fapgen/synth/annotation.hpp"
 
 #include "common/text.hpp"
+#include "fapgen/fap/text_input.hpp"
 #include "fapgen/fap/utf8.hpp"
 #include "fapgen/synth/readings.hpp"
 
@@ -132,7 +133,7 @@ struct AnnotationReader::Impl {
 
     std::optional<ProsodicWord> next() {
         std::string line;
-        while (text::read_line(in, line)) {
+        while (fap::read_line(in, line, file, line_number + 1)) {
             ++line_number;
             // A byte-order mark (as Windows editors save UTF-8) is not part of the first PW.
             if (line_number == 1 && line.starts_with(fap::utf8::kByteOrderMark))

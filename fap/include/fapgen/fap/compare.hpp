@@ -97,6 +97,12 @@ public:
     // Compares frame `a` of A with frame `b` of B at `position` (increasing); a frame past the
     // end of its stream, or skipped in the file, is an empty frame (nothing masked).
     void compare(std::int64_t position, const Frame& a, const Frame& b);
+    // The same two frames at `count` positions from `position`, as `count` calls of compare()
+    // would find them (exactly so when they compare no values, as where `a` is empty); for
+    // the stretches a file skips, which are counted rather than visited.
+    void compare(std::int64_t position, const Frame& a, const Frame& b, std::int64_t count);
+    // The first position from `from` at which b_index() reaches `b_frame` or beyond.
+    std::int64_t first_position_showing(std::int64_t b_frame, std::int64_t from) const;
 
     const StreamDifference& result() const { return result_; }
 

@@ -4,6 +4,7 @@
 #include "fapgen/fap/diagnostic.hpp"
 #include "fapgen/fap/players.hpp"
 #include "fapgen/fap/stream.hpp"
+#include "fapgen/fap/text_input.hpp" // kMaxLineLength
 
 #include <array>
 #include <cstdint>
@@ -74,12 +75,17 @@ public:
     const std::array<DeviationSeen, kDeviationCount>& deviations() const;
     const std::string& file_name() const;
 
+    // Where the frame number of the last frame next() returned is, and its data line: for an
+    // error about that frame that only the command reading it knows of (a limit of its own).
+    SourceLocation frame_location() const;
+    const std::string& frame_source_line() const;
+    // Where the header's frame count is written, and the header line.
+    SourceLocation frame_count_location() const;
+    const std::string& header_source_line() const;
+
 private:
     struct Impl;
     std::unique_ptr<Impl> impl_;
 };
-
-// Longest line the reader accepts; longer lines are an error, not an allocation.
-inline constexpr std::size_t kMaxLineLength = 1 << 20;
 
 } // namespace fapgen::fap

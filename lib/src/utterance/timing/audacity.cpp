@@ -1,5 +1,6 @@
 // Audacity label tracks: `start<TAB>end<TAB>label` per line, times in seconds.
 #include "common/text.hpp"
+#include "fapgen/fap/text_input.hpp"
 #include "timing_readers.hpp"
 
 #include <algorithm>
@@ -70,7 +71,7 @@ AudacityReader::AudacityReader(std::istream& in, std::string file_name)
 
 std::optional<TimedSegment> AudacityReader::next() {
     std::string& line = line_;
-    while (text::read_line(in_, line)) {
+    while (fap::read_line(in_, line, file_name_, line_number_ + 1)) {
         ++line_number_;
         last_line_ = line;
         if (line.find_first_not_of(" \t") == std::string::npos) continue;

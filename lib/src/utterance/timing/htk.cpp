@@ -1,5 +1,6 @@
 // HTK / HTS label files: `start end label [score [aux...]]` per line, integer 100 ns times.
 // HTS full-context labels (`p1^p2-p3+p4=p5@...`) stand for their current phone, p3.
+#include "fapgen/fap/text_input.hpp"
 #include "fapgen/fap/utf8.hpp"
 #include "timing_readers.hpp"
 #include "timing_text.hpp"
@@ -48,7 +49,7 @@ std::optional<TimedSegment> HtkReader::next() {
         return error_at({file_name_, line_number_, column}, line, std::max<std::size_t>(span, 1),
                         std::move(code), std::move(message));
     };
-    while (text::read_line(in_, line)) {
+    while (fap::read_line(in_, line, file_name_, line_number_ + 1)) {
         ++line_number_;
         if (line_number_ == 1 && line.starts_with(fap::utf8::kByteOrderMark))
             line.erase(0, fap::utf8::kByteOrderMark.size());
@@ -113,10 +114,7 @@ std::optional<TimedSegment> HtkReader::next() {
 
 Timing read_htk(std::istream& in, const std::string& file_name, const TimingOptions& options) {
     // UTF-16 and a byte-order mark become UTF-8 first; then the lines as they stream.
-    std::istringstream text(read_all_utf8(in));
-    if (in.bad())
-        throw error_at({file_name, 0, 0}, "", 1, "read-error",
-                       "expected readable text, found an I/O error");
+    std::istringstream text(read_all_utf8(in, file_name));
     HtkReader reader(text, file_name);
     Timing timing;
     timing.format = "htk";

@@ -1,3 +1,4 @@
+#include "fapgen/fap/text_input.hpp"
 #include "fapgen/synth/timing.hpp"
 #include "timing_readers.hpp"
 #include "timing_text.hpp"
@@ -91,7 +92,13 @@ const TimingFormat& choose_timing_format(std::string_view content, const std::st
         return *format;
     }
     std::istringstream head_stream(std::string(content.substr(0, kDetectionHead)));
-    std::string head = timing_text::read_all_utf8(head_stream);
+    std::string head = timing_text::read_all_utf8(head_stream, file_name);
+    // Binary input (/dev/zero, an audio file given as the timing) is refused at its first NUL.
+    {
+        const std::vector<std::string_view> lines = timing_text::split_lines(head);
+        for (std::size_t n = 0; n < lines.size(); ++n)
+            fap::check_line(lines[n], file_name, n + 1);
+    }
     format = detect_timing_format(head);
     if (!format) {
         std::vector<std::string_view> lines = timing_text::split_lines(head);
@@ -123,7 +130,7 @@ Timing read_timing(std::istream& in, const std::string& file_name,
                    std::optional<std::string_view> forced_format, const TimingOptions& options,
                    const DiagnosticSink& notes) {
     // Read once: standard input cannot be rewound after detection looked at it.
-    std::string content{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+    std::string content = fap::read_whole_text(in, file_name);
     const TimingFormat& format = choose_timing_format(content, file_name, forced_format, notes);
     std::istringstream body(content);
     return format.read(body, file_name, options);

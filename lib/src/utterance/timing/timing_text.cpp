@@ -1,5 +1,6 @@
 #include "timing_text.hpp"
 
+#include "fapgen/fap/text_input.hpp"
 #include "fapgen/fap/utf8.hpp"
 
 #include <algorithm>
@@ -10,8 +11,8 @@
 
 namespace fapgen::synth {
 namespace timing_text {
-std::string read_all_utf8(std::istream& in) {
-    std::string bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+std::string read_all_utf8(std::istream& in, const std::string& file_name) {
+    std::string bytes = fap::read_whole_text(in, file_name);
     if (bytes.starts_with(fap::utf8::kByteOrderMark))
         return bytes.substr(fap::utf8::kByteOrderMark.size());
     if (bytes.starts_with("\xFF\xFE"))
@@ -41,12 +42,11 @@ std::vector<std::string_view> split_lines(std::string_view text) {
 SourceText SourceText::read(std::istream& in, const std::string& file_name) {
     SourceText source;
     source.file = file_name;
-    std::string text = read_all_utf8(in);
-    if (in.bad())
-        throw error_at({file_name, 0, 0}, "", 1, "read-error",
-                       "expected readable text, found an I/O error");
-    for (std::string_view line : split_lines(text))
+    std::string text = read_all_utf8(in, file_name);
+    for (std::string_view line : split_lines(text)) {
+        fap::check_line(line, file_name, source.lines.size() + 1);
         source.lines.emplace_back(line);
+    }
     return source;
 }
 

@@ -30,8 +30,9 @@ struct SourceText {
     Error error_at_end(std::string code, std::string message) const;
 };
 
-// The whole stream as UTF-8 text (see SourceText).
-std::string read_all_utf8(std::istream& in);
+// The whole stream as UTF-8 text (see SourceText), at most fap::kMaxWholeFileBytes of it;
+// errors name `file_name`.
+std::string read_all_utf8(std::istream& in, const std::string& file_name);
 
 // Lines of a small text; CR before LF dropped.
 std::vector<std::string_view> split_lines(std::string_view text);
