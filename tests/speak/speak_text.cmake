@@ -30,7 +30,7 @@ function(check_text name text expected_words)
     message(FATAL_ERROR "${name}: fapgen validate --strict failed:\n${report}")
   endif()
   # The PWs as written: "TEXT 0 0 SYLLABLE..." per line after the comments.
-  file(STRINGS "${pw}" lines REGEX "^[^#]")
+  file(STRINGS "${pw}" lines REGEX "^[^#]" ENCODING UTF-8)
   set(words "")
   foreach(line IN LISTS lines)
     if(NOT line MATCHES "^([^ ]+) 0 0( [a-z]+[1-5])+$")
