@@ -347,7 +347,7 @@ int run_convert_command(const std::vector<std::string>& args) {
                    "and visage, as one token each for vreng and greta-java ('all' is the "
                    "default form). The output file is complete or not written at all. A header "
                    "announcing 1000000000 frames (\"until the stream ends\") is written with "
-                   "the count of frames the file holds; a stream whose output would pass "
+                   "the count of frames up to the file's last; a stream whose output would pass "
                    "--max-frames is refused before anything is written."};
     std::string in_path, out_path, target_text;
     std::int64_t max_frames = 0;
