@@ -291,13 +291,15 @@ std::string sparse_stream(std::int64_t count, const std::map<std::int64_t, int>&
                           bool dense) {
     std::string text = fmt::format("2.1 s {} {}\n", fps, count);
     const std::string empty_mask = test::mask_line(Mask{});
-    for (std::int64_t i = 0; i < count; ++i) {
-        auto v = values.find(i);
-        if (v != values.end())
-            text += test::mask_line({kPitch}) + fmt::format("\n{} {}\n", i, v->second);
-        else if (dense)
-            text += empty_mask + fmt::format("\n{}\n", i);
+    std::int64_t next = 0; // the next frame to write
+    for (const auto& [frame, value] : values) {
+        for (; dense && next < frame; ++next)
+            text += empty_mask + fmt::format("\n{}\n", next);
+        text += test::mask_line({kPitch}) + fmt::format("\n{} {}\n", frame, value);
+        next = frame + 1;
     }
+    for (; dense && next < count; ++next)
+        text += empty_mask + fmt::format("\n{}\n", next);
     return text;
 }
 
