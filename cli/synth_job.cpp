@@ -3,6 +3,7 @@
 #include "fapgen/fap/output.hpp"
 #include "fapgen/fap/writer.hpp"
 #include "fapgen/synth/pipeline.hpp"
+#include "input.hpp"
 #include "progress.hpp"
 
 #include <algorithm>
