@@ -374,9 +374,60 @@ void lips_json(JsonWriter& j, const std::vector<TimedWord>& words, const LipAnal
     j.end_object();
 }
 
+// ----------------------------------------------------------------------- analyze: expression
+
+std::string expression_text(const WordExpression& m) {
+    if (m.expression_frames == 0) return "-";
+    if (m.expression == FacialExpression::neutral) return "neutral";
+    return fmt::format("{} {:.1f} (max {})", facial_expression_info(m.expression).key,
+                       m.intensity_mean, m.intensity_max);
+}
+
+void print_expression_text(const std::vector<TimedWord>& words, const ExpressionAnalysis& a) {
+    fmt::print("\nExpression per PW ({} frames with lid, brow or cheek FAPs, {} with FAP 2): "
+               "means over the PW's frames of the lip corners' lift (FAPs 12, 13, 59, 60, "
+               "MNS), the upper lids' raise (minus FAPs 19, 20, IRISD) and the brows' lift "
+               "(FAPs 31-36, ENS); FAP 2's strongest expression, its mean and largest "
+               "intensity (0-63)\n",
+               a.low_level_frames, a.expression_frames);
+    fmt::print("{:>4} {:<9} {:>6} {:>7} {:>7} {:>7}  {:<22} {}\n", "PW", "(P,A)", "frames",
+               "corners", "lids", "brows", "FAP 2", "text");
+    for (const WordExpression& m : a.words)
+        fmt::print("{:>4} {:<9} {:>6} {:>7.1f} {:>7.1f} {:>7.1f}  {:<22} {}\n", m.word_index + 1,
+                   pa_text(m.pleasure, m.arousal), m.frames, m.corner_lift, m.lid_raise,
+                   m.brow_lift, expression_text(m), words[m.word_index].word.text);
+}
+
+void expression_json(JsonWriter& j, const ExpressionAnalysis& a) {
+    j.begin_object();
+    j.key("low_level_frames").value(a.low_level_frames);
+    j.key("expression_frames").value(a.expression_frames);
+    j.key("words").begin_array();
+    for (const WordExpression& m : a.words) {
+        j.begin_object();
+        j.key("index").value(m.word_index + 1);
+        j.key("pleasure").value(m.pleasure);
+        j.key("arousal").value(m.arousal);
+        j.key("first_frame").value(m.first_frame);
+        j.key("last_frame").value(m.last_frame);
+        j.key("frames").value(m.frames);
+        j.key("corner_lift").value(m.corner_lift);
+        j.key("lid_raise").value(m.lid_raise);
+        j.key("brow_lift").value(m.brow_lift);
+        j.key("expression_frames").value(m.expression_frames);
+        j.key("expression").value(facial_expression_info(m.expression).key);
+        j.key("expression_number").value(static_cast<int>(m.expression));
+        j.key("intensity_mean").value(m.intensity_mean);
+        j.key("intensity_max").value(m.intensity_max);
+        j.end_object();
+    }
+    j.end_array();
+    j.end_object();
+}
+
 void print_analysis_text(const std::string& stream, const fap::Header& header,
                          const std::vector<TimedWord>& words, const StreamAnalysis& a, double gain,
-                         const LipAnalysis& lip) {
+                         const LipAnalysis& lip, const ExpressionAnalysis& expression) {
     fmt::print("{}: {} prosodic words, {} frames at {} fps; positions in face heights "
                "(head_pitch / {}), downward positive\n\n",
                stream, words.size(), header.frame_count, header.frame_rate, gain);
@@ -420,11 +471,12 @@ void print_analysis_text(const std::string& stream, const fap::Header& header,
     fmt::print("Largest frame step: {} AU at frame {}; bound from the nods: {:.1f} AU\n",
                a.max_step_au, a.max_step_frame, a.step_bound_au);
     if (lip.animated()) print_lips_text(words, lip);
+    if (expression.animated()) print_expression_text(words, expression);
 }
 
 void print_analysis_json(const std::string& stream, const fap::Header& header,
                          const std::vector<TimedWord>& words, const StreamAnalysis& a, double gain,
-                         const LipAnalysis& lip) {
+                         const LipAnalysis& lip, const ExpressionAnalysis& expression) {
     auto seconds = [](Ticks t) { return static_cast<double>(t) / kTicksPerSecond; };
     JsonWriter j;
     j.begin_object();
@@ -501,20 +553,27 @@ void print_analysis_json(const std::string& stream, const fap::Header& header,
         j.key("lips");
         lips_json(j, words, lip);
     }
+    if (expression.animated()) {
+        j.key("expression");
+        expression_json(j, expression);
+    }
     j.end_object();
     std::cout << j.str();
 }
 
 int run_analyze_command(const std::vector<std::string>& args) {
-    CommandLine cl{"analyze", "fapgen analyze STREAM --pw ANNOTATION [--timing TIMING] [options]",
-                   "Measures a stream's head nods the way Section 4 of the paper measured its "
-                   "speaker (docs/analyze.md): per prosodic word its (P,A), the amplitude (max - "
-                   "min) and average of head_pitch in face heights, the peak point (frame of "
-                   "the lowest head position), the syllable it falls on and what that syllable "
-                   "is; then summaries by (P,A) (Table 3) and of where the peaks fell (Table 4). "
-                   "When the stream moves the lips (FAPs 3-5 or FAP 1), then per syllable the "
-                   "visemes its phones ask for, the mouth opening the stream shows and whether "
-                   "its bilabials close, and whether the long pauses close the mouth."};
+    CommandLine cl{
+        "analyze", "fapgen analyze STREAM --pw ANNOTATION [--timing TIMING] [options]",
+        "Measures a stream's head nods the way Section 4 of the paper measured its "
+        "speaker (docs/analyze.md): per prosodic word its (P,A), the amplitude (max - "
+        "min) and average of head_pitch in face heights, the peak point (frame of "
+        "the lowest head position), the syllable it falls on and what that syllable "
+        "is; then summaries by (P,A) (Table 3) and of where the peaks fell (Table 4). "
+        "When the stream moves the lips (FAPs 3-5 or FAP 1), then per syllable the "
+        "visemes its phones ask for, the mouth opening the stream shows and whether "
+        "its bilabials close, and whether the long pauses close the mouth. When it moves the "
+        "upper lids, brows or cheeks, or carries FAP 2, then per prosodic word the "
+        "expression it shows."};
     UtteranceOptions uo;
     std::string stream_path, format_text;
     uo.add(cl);
@@ -545,6 +604,7 @@ int run_analyze_command(const std::vector<std::string>& args) {
         const std::int64_t mouth_limit = clock.frames_to_show(utterance.end);
         std::vector<std::optional<double>> head_pitch;
         std::vector<MouthFrame> mouth;
+        std::vector<ExpressionFrame> faces;
         while (auto frame = reader.next()) {
             if (frame->index < 0) continue;
             auto k = static_cast<std::size_t>(frame->index);
@@ -554,6 +614,8 @@ int run_analyze_command(const std::vector<std::string>& args) {
             if (frame->index < mouth_limit) {
                 if (k >= mouth.size()) mouth.resize(k + 1);
                 mouth[k] = mouth_frame(*frame);
+                if (k >= faces.size()) faces.resize(k + 1);
+                faces[k] = expression_frame(*frame);
             }
         }
         StreamAnalysis analysis =
@@ -561,12 +623,13 @@ int run_analyze_command(const std::vector<std::string>& args) {
         LipAnalysis lip =
             analyze_lips(utterance, mouth, clock, settings, lips::choose_phone_set(utterance),
                          [](const Diagnostic& d) { fmt::print(stderr, "{}\n", d); });
+        ExpressionAnalysis expression = analyze_expression(utterance.words, faces, clock);
         if (*format == ReportFormat::json)
             print_analysis_json(stream_input.display_name(), header, utterance.words, analysis,
-                                settings.gain_au_per_face_height, lip);
+                                settings.gain_au_per_face_height, lip, expression);
         else
             print_analysis_text(stream_input.display_name(), header, utterance.words, analysis,
-                                settings.gain_au_per_face_height, lip);
+                                settings.gain_au_per_face_height, lip, expression);
     } catch (const Error& e) {
         fmt::print(stderr, "{}\n", e.diagnostic());
         return error_exit_status(e);

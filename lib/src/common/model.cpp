@@ -64,19 +64,13 @@ const PeakRuleInfo& peak_rule_info(PeakRule rule) {
 }
 
 Expressivity expressivity_at(const ModelSettings& settings, double pleasure, double arousal) {
-    Expressivity sum;
-    double weights = 0;
-    for (const ExpressivityPoint& p : settings.points) {
-        double d2 = (pleasure - p.pleasure) * (pleasure - p.pleasure) +
-                    (arousal - p.arousal) * (arousal - p.arousal);
-        if (d2 < 1e-18) return {p.amp_min, p.amp_max, p.avg}; // a measured point: exact
-        double w = 1.0 / std::pow(d2, settings.interpolation_power / 2);
-        sum.amp_min += w * p.amp_min;
-        sum.amp_max += w * p.amp_max;
-        sum.avg += w * p.avg;
-        weights += w;
+    std::array<PaValues<3>, std::tuple_size_v<decltype(settings.points)>> points;
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        const ExpressivityPoint& p = settings.points[i];
+        points[i] = {p.pleasure, p.arousal, {p.amp_min, p.amp_max, p.avg}};
     }
-    return {sum.amp_min / weights, sum.amp_max / weights, sum.avg / weights};
+    const auto v = interpolate_pa<3>(points, settings.interpolation_power, pleasure, arousal);
+    return {v[0], v[1], v[2]};
 }
 
 } // namespace fapgen::synth

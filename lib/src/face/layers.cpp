@@ -33,6 +33,19 @@ bool has_mode(const LayerInfo& layer, std::string_view mode) {
                        [&](const LayerMode& m) { return m.key == mode; });
 }
 
+std::uint64_t layer_seed(std::uint64_t seed, std::string_view layer_key) {
+    // FNV-1a of the key, then one splitmix64 step over the seed and it.
+    std::uint64_t h = 0xcbf29ce484222325u;
+    for (char c : layer_key) {
+        h ^= static_cast<unsigned char>(c);
+        h *= 0x100000001b3u;
+    }
+    std::uint64_t z = seed + 0x9e3779b97f4a7c15u * (h | 1);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9u;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebu;
+    return z ^ (z >> 31);
+}
+
 std::vector<LayerChoice> default_layers() {
     std::vector<LayerChoice> out;
     for (const LayerInfo* layer : layer_table())

@@ -72,4 +72,9 @@ void lips_rule_settings(SettingRows& rows);
 void lips_split_settings(SettingRows& rows); // [lips.split]
 void lips_layer_settings(SettingRows& rows); // all of the lips', as LayerInfo::settings
 
+// The living face's gaze, idle head and expression (docs/face-expression.md).
+void gaze_layer_settings(SettingRows& rows);       // [gaze]
+void idle_layer_settings(SettingRows& rows);       // [idle], [idle.yaw1] ... [idle.roll3]
+void expression_layer_settings(SettingRows& rows); // [expression.*]
+
 } // namespace fapgen::synth::settings

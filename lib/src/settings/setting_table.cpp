@@ -199,6 +199,37 @@ std::optional<SettingProblem> check_settings(const ModelSettings& s) {
             {"lips.split.triphthong_offglide_share", "lips.split.triphthong_nucleus_share",
              "lips.split.triphthong_medial_share"},
             fmt::format("expected the triphthong shares to add up to 1, found {}", triphthong));
+    // The living face's relations between settings (docs/face-expression.md).
+    auto ordered = [&](const char* low_key, double low, const char* high_key,
+                       double high) -> std::optional<SettingProblem> {
+        if (!(high < low)) return std::nullopt;
+        return problem({high_key, low_key}, fmt::format("expected {} <= {}, found {} > {}", low_key,
+                                                        high_key, low, high));
+    };
+    if (auto p = ordered("gaze.amplitude_min", s.gaze.amplitude_min, "gaze.amplitude_max",
+                         s.gaze.amplitude_max))
+        return p;
+    if (auto p = ordered("gaze.hold_min", s.gaze.hold_min, "gaze.hold_max", s.gaze.hold_max))
+        return p;
+    if (!(s.expression.neutral_radius < s.expression.full_distance))
+        return problem({"expression.select.full_distance", "expression.select.neutral_radius"},
+                       fmt::format("expected expression.select.neutral_radius < "
+                                   "expression.select.full_distance, found {} >= {}",
+                                   s.expression.neutral_radius, s.expression.full_distance));
+    for (std::size_t i = 0; i < s.expression.points.size(); ++i)
+        for (std::size_t j = 0; j < i; ++j) {
+            const ExpressionPoint& a = s.expression.points[i];
+            const ExpressionPoint& b = s.expression.points[j];
+            if (a.pleasure == b.pleasure && a.arousal == b.arousal)
+                return problem({fmt::format("expression.point{}.arousal", i + 1),
+                                fmt::format("expression.point{}.pleasure", i + 1),
+                                fmt::format("expression.point{}.arousal", j + 1),
+                                fmt::format("expression.point{}.pleasure", j + 1)},
+                               fmt::format("expected a (P,A) for expression.point{} that "
+                                           "expression.point{} does not already give, found "
+                                           "({}, {}) in both",
+                                           i + 1, j + 1, a.pleasure, a.arousal));
+        }
     // Anything else the lip layer refuses (its own names, under [lips]).
     if (auto message = lips::check_lip_settings(s.lips)) {
         std::string key = message->substr(0, message->find(' ', 9));

@@ -15,9 +15,9 @@
 namespace fapgen::synth {
 namespace {
 
-constexpr std::array<int, 37> kPreviewFaps{1,  3,  4,  5,  6,  7,  8,  9,  10, 11, 12, 13, 16,
-                                           17, 19, 20, 21, 22, 31, 32, 33, 34, 35, 36, 48, 49,
-                                           50, 51, 52, 53, 54, 55, 56, 57, 58, 59, 60};
+constexpr std::array<int, 46> kPreviewFaps{
+    1,  2,  3,  4,  5,  6,  7,  8,  9,  10, 11, 12, 13, 16, 17, 19, 20, 21, 22, 23, 24, 25, 26,
+    31, 32, 33, 34, 35, 36, 39, 40, 41, 42, 48, 49, 50, 51, 52, 53, 54, 55, 56, 57, 58, 59, 60};
 
 double seconds(Ticks t) {
     return static_cast<double>(t) / static_cast<double>(kTicksPerSecond);
@@ -263,6 +263,27 @@ std::string preview_json(const StreamTracks& tracks, const UtteranceMarks* marks
         for (const auto& v : tracks.visemes) {
             if (v)
                 w.begin_array().value(v->select1).value(v->select2).value(v->blend).end_array();
+            else
+                w.null();
+        }
+        w.end_array();
+    } else {
+        w.null();
+    }
+    bool any_expression = false;
+    for (const auto& e : tracks.expressions)
+        any_expression = any_expression || e.has_value();
+    w.key("expressions");
+    if (any_expression) {
+        w.begin_array();
+        for (const auto& e : tracks.expressions) {
+            if (e)
+                w.begin_array()
+                    .value(e->select1)
+                    .value(e->intensity1)
+                    .value(e->select2)
+                    .value(e->intensity2)
+                    .end_array();
             else
                 w.null();
         }

@@ -1,10 +1,12 @@
 // The paper's Section 4 as a measurement: per PW, the amplitude, average position and peak
 // point of head_pitch, and Table 3- and Table 4-like summaries (`fapgen analyze`); and the lips
 // measured against the phones: per syllable its visemes, its mouth opening and whether its
-// bilabials close, and whether the long pauses close the mouth (docs/analyze.md, "Lips").
+// bilabials close, and whether the long pauses close the mouth (docs/analyze.md, "Lips"); and
+// the expression per PW (docs/analyze.md, "Expression").
 #pragma once
 
 #include "fapgen/fap/stream.hpp"
+#include "fapgen/synth/face_expression.hpp"
 #include "fapgen/synth/head/head.hpp"
 #include "fapgen/synth/lips/phone_sets.hpp"
 #include "fapgen/synth/lips/visemes.hpp"
@@ -153,5 +155,49 @@ struct LipAnalysis {
 LipAnalysis analyze_lips(const Utterance& utterance, const std::vector<MouthFrame>& mouth,
                          FrameClock clock, const ModelSettings& settings, lips::PhoneSet set,
                          const DiagnosticSink& warnings = {});
+
+// ------------------------------------------------------------------------------- expression
+
+// What one frame of a stream shows of the expression: the means of the smile's, the upper
+// lids' and the brows' FAPs (a FAP masked off counts as 0, the neutral), and FAP 2.
+struct ExpressionFrame {
+    // Animates FAPs 19, 20, 31-36 or 39-42, which the lips do not write (they move the
+    // corners too, so the corners alone tell of no expression).
+    bool low_level = false;
+    double corner_lift = 0; // mean of FAPs 12, 13, 59, 60 (MNS): the lip corners raised
+    double lid_raise = 0;   // minus the mean of FAPs 19, 20 (IRISD): positive widens the eyes
+    double brow_lift = 0;   // mean of FAPs 31-36 (ENS)
+    std::optional<fap::Expression> expression; // FAP 2, when the frame carries it
+};
+
+ExpressionFrame expression_frame(const fap::Frame& frame);
+
+// One PW's expression as the stream shows it over the frames whose time lies in the PW.
+struct WordExpression {
+    std::size_t word_index = 0;
+    double pleasure = 0, arousal = 0;
+    Interval span;
+    std::int64_t first_frame = 0, last_frame = -1;
+    std::size_t frames = 0; // of those, how many the stream has
+    // Means over those frames.
+    double corner_lift = 0, lid_raise = 0, brow_lift = 0;
+    // FAP 2: how many of the frames carry it, the expression with the most intensity over them
+    // (select1 and select2 alike; neutral when none), its mean intensity over all the PW's
+    // frames and its largest.
+    std::size_t expression_frames = 0;
+    FacialExpression expression = FacialExpression::neutral;
+    double intensity_mean = 0;
+    int intensity_max = 0;
+};
+
+struct ExpressionAnalysis {
+    std::vector<WordExpression> words;
+    std::size_t low_level_frames = 0, expression_frames = 0;
+    bool animated() const { return low_level_frames + expression_frames > 0; }
+};
+
+// `frames[k]` is frame k of the stream; frames past its end count as not animated.
+ExpressionAnalysis analyze_expression(const std::vector<TimedWord>& words,
+                                      const std::vector<ExpressionFrame>& frames, FrameClock clock);
 
 } // namespace fapgen::synth

@@ -49,7 +49,13 @@ struct LayerInfo {
     // Appends the rows of the layer's settings section ([KEY] and its tables) to the model
     // file's table (fapgen/synth/settings.hpp); null for a layer without settings.
     void (*settings)(std::vector<SettingInfo>& rows) = nullptr;
+    // The mode --living turns the layer on in; empty: --living leaves it as it is.
+    std::string_view living_mode = {};
 };
+
+// The seed of a layer's own generator: the synthesis seed mixed with the layer's key, so that
+// turning one layer on or off changes no other layer's draws.
+std::uint64_t layer_seed(std::uint64_t seed, std::string_view layer_key);
 
 // Every registered layer, in order.
 std::span<const LayerInfo* const> layer_table();

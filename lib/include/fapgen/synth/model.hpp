@@ -3,11 +3,13 @@
 // what it does.
 #pragma once
 
+#include "fapgen/synth/face_expression.hpp"
 #include "fapgen/synth/lips/coarticulation.hpp"
 #include "fapgen/synth/lips/syllable_split.hpp"
 #include "fapgen/synth/timing.hpp"
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <optional>
 #include <span>
@@ -107,12 +109,44 @@ struct ModelSettings {
     // are split into parts when the timing has no phones (docs/phone-sets.md).
     lips::LipSettings lips;
     lips::SyllableSplitSettings syllable_split;
+    // The living face's gaze, idle head motion and expression (docs/face-expression.md).
+    GazeSettings gaze;
+    IdleSettings idle;
+    ExpressionSettings expression;
 
     bool operator==(const ModelSettings&) const = default;
     const std::string& falling_tones(Language language) const {
         return language == Language::yue ? falling_tones_yue : falling_tones_cmn;
     }
 };
+
+// Values given at (P,A) points, interpolated by inverse-distance weighting: exact at a point,
+// else the mean of the points' values weighted by 1 / distance^power. `point(i)` gives the
+// i-th point's pleasure, arousal and its N values. The head's Amp and Avg and the expression's
+// intensities are interpolated by this one rule (docs/model.md).
+template <std::size_t N>
+struct PaValues {
+    double pleasure = 0, arousal = 0;
+    std::array<double, N> values{};
+};
+template <std::size_t N, class Points>
+std::array<double, N> interpolate_pa(const Points& points, double power, double pleasure,
+                                     double arousal) {
+    std::array<double, N> sum{};
+    double weights = 0;
+    for (const PaValues<N>& p : points) {
+        double d2 = (pleasure - p.pleasure) * (pleasure - p.pleasure) +
+                    (arousal - p.arousal) * (arousal - p.arousal);
+        if (d2 < 1e-18) return p.values; // a measured point: exact
+        double w = 1.0 / std::pow(d2, power / 2);
+        for (std::size_t c = 0; c < N; ++c)
+            sum[c] += w * p.values[c];
+        weights += w;
+    }
+    for (std::size_t c = 0; c < N; ++c)
+        sum[c] /= weights;
+    return sum;
+}
 
 // Amp range and Avg for a (P,A) in [0,1]²: exact at the measured points, inverse-distance
 // weighted between them (see docs/model.md).

@@ -14,8 +14,9 @@
 
 namespace fapgen::synth {
 
-// The FAPs the page draws: 1 (visemes), the lips (3-13, 16, 17, 51-60), the eyelids (19-22),
-// the brows (31-36) and the head (48-50). read_tracks with these gives what preview_html needs.
+// The FAPs the page draws: 1 (visemes), 2 (expressions), the lips (3-13, 16, 17, 51-60), the
+// eyelids (19-22), the eyeballs (23-26), the brows (31-36), the cheeks (39-42) and the head
+// (48-50). read_tracks with these gives what preview_html needs.
 std::span<const int> preview_faps();
 
 // The longest stream a page holds: an hour at 25 fps. Every animated FAP is embedded as an

@@ -20,6 +20,8 @@ const ROLL_PIVOT = "0 160"; // the neck
 const MOUTH_Y = 75, MOUTH_HALF = 42, LIP_UPPER = 10, LIP_LOWER = 12;
 const EYE_Y = -30, EYE_HALF = 24, EYE_OPEN = 20; // the neutral lids touch the iris (20 px)
 const BROW_Y = -52;
+const EYEBALL_RADIUS = 24; // px from the eyeball's centre to the iris: how far 23-26 move it
+const CHEEK_Y = 30, CHEEK_RX = 18;
 
 // ------------------------------------------------------------------------------ the data
 const tracks = new Map(); // FAP number -> values per frame (null where a frame leaves it)
@@ -30,6 +32,40 @@ for (const t of data.faps) {
 }
 const visemes = data.visemes; // per frame [select1, select2, blend] or null; null when none
 const lipFaps = data.lipFaps;
+// FAP 2 per frame [select1, intensity1, select2, intensity2] or null; null when none.
+const expressions = data.expressions;
+const EXPRESSION_NAMES = [ "neutral", "joy", "sadness", "anger", "fear", "disgust", "surprise" ];
+// How the page shows FAP 2 (it renders expressions itself, as Greta and visage do): each
+// expression's low-level FAPs at intensity 63, scaled by intensity / 63; two selects add.
+const EXPRESSION_SHAPES = {
+    1 : {6 : 110, 7 : 110, 12 : 150, 13 : 150, 41 : 150, 42 : 150, 53 : 110, 54 : 110, 59 : 150,
+         60 : 150},
+    2 : {12 : -100, 13 : -100, 59 : -100, 60 : -100, 19 : 150, 20 : 150, 31 : 150, 32 : 150,
+         35 : -60, 36 : -60},
+    3 : {31 : -150, 32 : -150, 33 : -120, 34 : -120, 35 : -40, 36 : -40, 19 : -60, 20 : -60,
+         12 : -40, 13 : -40},
+    4 : {31 : 300, 32 : 300, 33 : 250, 34 : 250, 35 : 200, 36 : 200, 19 : -150, 20 : -150,
+         6 : 60, 7 : 60},
+    5 : {12 : -60, 13 : -60, 59 : -60, 60 : -60, 31 : -100, 32 : -100, 41 : 80, 42 : 80,
+         21 : 100, 22 : 100},
+    6 : {31 : 350, 32 : 350, 33 : 350, 34 : 350, 35 : 300, 36 : 300, 19 : -200, 20 : -200,
+         3 : 200},
+};
+let offsets = new Map(); // the expression's FAPs in the frame being drawn
+function expressionOffsets(k) {
+    const out = new Map();
+    const e = expressions ? expressions[k] : null;
+    if (!e) return out;
+    for (const [select, intensity] of [ [ e[0], e[1] ], [ e[2], e[3] ] ]) {
+        const shape = EXPRESSION_SHAPES[select];
+        if (!shape) continue;
+        for (const f in shape)
+            out.set(Number(f), (out.get(Number(f)) || 0) + shape[f] * intensity / 63);
+    }
+    return out;
+}
+// A FAP as drawn: the stream's value plus what its FAP 2 shows.
+function val(fap, k) { return at(fap, k) + (offsets.get(fap) || 0); }
 const shapes = data.visemeShapes.map((s) => s.faps);
 const visemeKeys = data.visemeShapes.map((s) => s.key);
 
@@ -90,6 +126,11 @@ const el = {
     mouthIn : $("mouth-in"),
     lipU : $("lip-u"),
     lipL : $("lip-l"),
+    gazeL : $("gaze-l"),
+    gazeR : $("gaze-r"),
+    cheekL : $("cheek-l"),
+    cheekR : $("cheek-r"),
+    expression : $("expression"),
     browL : $("brow-l"),
     browR : $("brow-r"),
     lidTL : $("lid-tl"),
@@ -129,6 +170,8 @@ function drawHead(k) {
 
 function drawMouth(k) {
     const f = lipValues(k);
+    for (const [fap, v] of offsets)
+        if (f.has(fap)) f.set(fap, f.get(fap) + v);
     const y = (fap) => f.get(fap) * FAPU.MNS; // displacement in px, + as the FAP's direction
     el.jaw.setAttribute("transform", "translate(0 " + n(y(3)) + ")");
     // Inner lips (viewer's right is the face's left): corners, then the points halfway to the
@@ -173,8 +216,8 @@ function drawEyes(k) {
     // 19, 20 move the top lids down, 21, 22 the bottom lids up, in IRISD; the lids stop where
     // they meet. A lid is "M corner Q control corner Q control corner Z", its edge the second Q.
     const lid = (topFap, bottomFap, cx, top, bottom) => {
-        let d1 = Math.max(-3, at(topFap, k) * FAPU.IRISD),
-            d2 = Math.max(-3, at(bottomFap, k) * FAPU.IRISD);
+        let d1 = Math.max(-3, val(topFap, k) * FAPU.IRISD),
+            d2 = Math.max(-3, val(bottomFap, k) * FAPU.IRISD);
         if (d1 + d2 > EYE_OPEN) {
             const s = EYE_OPEN / (d1 + d2);
             d1 *= s;
@@ -191,13 +234,38 @@ function drawEyes(k) {
     lid(20, 22, -50, el.lidTR, el.lidBR);
     // Brows: inner, middle and outer points up by 31/32, 33/34, 35/36 in ENS.
     const brow = (node, sign, inner, mid, outer) => {
-        const y1 = BROW_Y - at(inner, k) * FAPU.ENS, ym = BROW_Y - at(mid, k) * FAPU.ENS;
-        const y3 = BROW_Y - at(outer, k) * FAPU.ENS;
+        const y1 = BROW_Y - val(inner, k) * FAPU.ENS, ym = BROW_Y - val(mid, k) * FAPU.ENS;
+        const y3 = BROW_Y - val(outer, k) * FAPU.ENS;
         node.setAttribute("d", "M " + sign * 22 + " " + n(y1) + " Q " + sign * 48 + " " +
                                    n(2 * ym - (y1 + y3) / 2) + " " + sign * 74 + " " + n(y3));
     };
     brow(el.browL, 1, 31, 33, 35);
     brow(el.browR, -1, 32, 34, 36);
+    // Eyeballs: + yaw turns an eye to the face's left (the viewer's right), + pitch down, in AU.
+    const gaze = (node, yawFap, pitchFap) => {
+        const dx = EYEBALL_RADIUS * Math.sin(at(yawFap, k) * AU),
+              dy = EYEBALL_RADIUS * Math.sin(at(pitchFap, k) * AU);
+        node.setAttribute("transform", "translate(" + n(dx) + " " + n(dy) + ")");
+    };
+    gaze(el.gazeL, 23, 25);
+    gaze(el.gazeR, 24, 26);
+    // Cheeks: lifted by 41, 42 (ENS), puffed outward by 39, 40 (ES).
+    const cheek = (node, puffFap, liftFap) => {
+        node.setAttribute("cy", n(CHEEK_Y - val(liftFap, k) * FAPU.ENS));
+        node.setAttribute("rx", n(Math.max(1, CHEEK_RX + val(puffFap, k) * FAPU.ES)));
+    };
+    cheek(el.cheekL, 39, 41);
+    cheek(el.cheekR, 40, 42);
+}
+
+function drawExpression(k) {
+    const e = expressions ? expressions[k] : null;
+    let text = "\u00a0";
+    if (e) {
+        const part = (s, i) => (EXPRESSION_NAMES[s] || "expression " + s) + " " + i;
+        text = "FAP 2: " + part(e[0], e[1]) + (e[3] > 0 ? " + " + part(e[2], e[3]) : "");
+    }
+    el.expression.textContent = text;
 }
 
 // ------------------------------------------------------------------- reading the drawing
@@ -222,6 +290,11 @@ function drawn() {
         const mid = (p[1] + 2 * p[3] + p[5]) / 4;  // the curve at its middle
         return (BROW_Y - mid) / FAPU.ENS;
     };
+    const gaze = (node) => numbers(node.getAttribute("transform")); // dx dy
+    const gl = gaze(el.gazeL), gr = gaze(el.gazeR);
+    const gazeDeg = (px) => degrees(Math.asin(px / EYEBALL_RADIUS));
+    const cheekLift = (node) => (CHEEK_Y - Number(node.getAttribute("cy"))) / FAPU.ENS;
+    const cheekPuff = (node) => (Number(node.getAttribute("rx")) - CHEEK_RX) / FAPU.ES;
     const cursor = document.querySelector("#plot .plot-cursor");
     return {
         frame : current,
@@ -232,6 +305,19 @@ function drawn() {
         lipGap : (lowerMid - upperMid) / FAPU.MNS,
         lipsClosed : lowerMid - upperMid < 0.05,
         mouthWidth : mouthWidth / FAPU.MW,
+        // The inner lips' corners (the lower lip's path starts at the right one, its 4th C
+        // ends at the left one), raised from the neutral mouth line.
+        cornerLiftLeft : (MOUTH_Y - l[25]) / FAPU.MNS,
+        cornerLiftRight : (MOUTH_Y - l[1]) / FAPU.MNS,
+        gazeYawLeftDeg : gazeDeg(gl[0]),
+        gazePitchLeftDeg : gazeDeg(gl[1]),
+        gazeYawRightDeg : gazeDeg(gr[0]),
+        gazePitchRightDeg : gazeDeg(gr[1]),
+        cheekLiftLeft : cheekLift(el.cheekL),
+        cheekLiftRight : cheekLift(el.cheekR),
+        cheekPuffLeft : cheekPuff(el.cheekL),
+        cheekPuffRight : cheekPuff(el.cheekR),
+        expression : el.expression.textContent.trim(),
         eyelidClosureLeft : lidClosure(el.lidTL, el.lidBL),
         eyelidClosureRight : lidClosure(el.lidTR, el.lidBR),
         browRaiseLeft : browRaise(el.browL),
@@ -294,6 +380,8 @@ const rows = new Map();
     let html = "";
     if (visemes)
         html += '<tr data-fap="1"><td>1</td><td>viseme</td><td class="value"></td><td></td></tr>';
+    if (expressions)
+        html += '<tr data-fap="2"><td>2</td><td>expression</td><td class="value"></td><td></td></tr>';
     for (const f of shown) {
         const i = info.get(f);
         html += '<tr data-fap="' + f + '"><td>' + f + "</td><td>" + i.name +
@@ -306,14 +394,20 @@ const rows = new Map();
 $("summary").textContent = data.name + " \u00b7 " + data.fps + " fps \u00b7 " + data.frames +
                            " frames (" + (data.frames / fps).toFixed(2) + " s) \u00b7 " +
                            shown.length + (shown.length === 1 ? " FAP" : " FAPs") +
-                           (visemes ? " and visemes" : "") +
+                           (visemes ? " and visemes" : "") + (expressions ? " and expressions" : "") +
                            (data.audio ? " \u00b7 with audio" : "");
 
 function showValues(k) {
     for (const [f, row] of rows) {
         const cell = row.cells[2];
         let text = "\u2014", idle = true;
-        if (f === 1) {
+        if (f === 2) {
+            const e = expressions[k];
+            if (e) {
+                text = EXPRESSION_NAMES[e[0]] + " " + e[1] + " / " + EXPRESSION_NAMES[e[2]] + " " + e[3];
+                idle = false;
+            }
+        } else if (f === 1) {
             const v = visemes[k];
             if (v) {
                 text = visemeKeys[v[0]] + "/" + visemeKeys[v[1]] + " " + v[2];
@@ -352,9 +446,11 @@ function showCaption(k) {
 let current = 0, mouthSource = "none";
 function draw(k) {
     current = k;
+    offsets = expressionOffsets(k);
     drawHead(k);
     mouthSource = drawMouth(k);
     drawEyes(k);
+    drawExpression(k);
     drawCursor(k);
     scrub.value = String(k);
     position.textContent = "frame " + k + " / " + (frames - 1) + " \u00b7 " + (k / fps).toFixed(3) +
