@@ -2,6 +2,7 @@ add_executable(synth_tests
   annotation_test.cpp
   audacity_test.cpp
   blend_bias_test.cpp
+  face_expression_test.cpp
   face_test.cpp
   lip_analysis_test.cpp
   model_test.cpp
@@ -20,7 +21,7 @@ set(cli_cases example-validates determinism head-none head-random model-roundtri
               error-pa-range error-pa-negative error-missing-syllables error-unknown-tone
               error-missing-tone error-count-short error-count-long error-label-mismatch
               error-overlap error-backward error-model-value error-model-gain
-              error-timing-far)
+              error-timing-far living-face error-model-expression)
 foreach(case ${cli_cases})
   add_test(NAME synth.cli.${case}
            COMMAND ${CMAKE_COMMAND} -DFAPGEN=$<TARGET_FILE:fapgen> -DCASE=${case}

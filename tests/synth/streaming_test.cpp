@@ -232,6 +232,49 @@ TEST(Streaming, EveryModeRendersAsTheWholeUtterance) {
     EXPECT_EQ(cases, 4u * 2 * 2 * 2 * 12);
 }
 
+// The living face's layers (gaze, idle head, expression in both its modes) streamed render as
+// the whole utterance, alone and over the head and every way of writing the lips.
+TEST(Streaming, LivingFaceModesRenderAsTheWholeUtterance) {
+    const ModelSettings settings;
+    std::size_t cases = 0;
+    for (Phones phones : {Phones::romanisation, Phones::polly})
+        for (bool nominal : {false, true})
+            for (int fps : {25, 30})
+                for (std::uint64_t seed : {7u, 4242u}) {
+                    Generator generator(seed * 17 + static_cast<std::uint64_t>(fps));
+                    const Utterance u = generator.make(24, nominal, phones, settings, fps);
+                    for (const char* lips : {"fap", "viseme", "none"})
+                        for (const char* expression : {"fap", "select", "none"})
+                            for (bool alone : {false, true}) {
+                                SynthesisOptions options;
+                                options.fps = fps;
+                                options.seed = seed;
+                                options.layers = {{find_layer("gaze"), "saccades"},
+                                                  {find_layer("idle"), "sway"},
+                                                  {find_layer("expression"), expression}};
+                                if (!alone) {
+                                    options.layers.push_back({find_layer("head"), "prosodic"});
+                                    options.layers.push_back({find_layer("lips"), lips});
+                                }
+                                const Rendered a = whole(u, settings, options);
+                                const Rendered b = streamed(u, settings, options);
+                                const std::string what = fmt::format(
+                                    "{} phones, {} timing, {} fps, seed {}, --lips {} "
+                                    "--expression {}{}",
+                                    phones_name(phones), nominal ? "nominal" : "measured", fps,
+                                    seed, lips, expression, alone ? " alone" : "");
+                                ASSERT_EQ(a.frame_count, b.frame_count) << what;
+                                ASSERT_EQ(a.frames.size(), b.frames.size()) << what;
+                                for (std::size_t k = 0; k < a.frames.size(); ++k)
+                                    ASSERT_EQ(a.frames[k], b.frames[k]) << what << ", frame " << k;
+                                // The gaze and the expression wait for a PW, not for the end.
+                                EXPECT_GT(b.before_last_pw, a.frame_count / 2) << what;
+                                ++cases;
+                            }
+                }
+    EXPECT_EQ(cases, 2u * 2 * 2 * 2 * 3 * 3 * 2);
+}
+
 // Over a long utterance the layers keep a window: the head's knots and nods and the lips'
 // shapes stay few however many PWs have gone by.
 TEST(Streaming, LayersKeepAWindowNotTheUtterance) {

@@ -112,12 +112,12 @@ struct ExpressionSettings {
     double full_distance = 0.5;
     // Indexed by FacialExpression - 1 (joy ... surprise).
     std::array<ExpressionPrototype, 6> prototypes{{
-        {1.0, 0.6},  // joy: P high
+        {1.0, 0.75}, // joy: P high
         {0.0, 0.0},  // sadness: P low, A low
         {0.0, 0.9},  // anger: P low, A high
         {0.25, 1.0}, // fear: P low, A high
         {0.0, 0.5},  // disgust: P low, A middle
-        {0.65, 1.0}, // surprise: A high
+        {0.5, 1.0},  // surprise: A high
     }};
     bool operator==(const ExpressionSettings&) const = default;
 };

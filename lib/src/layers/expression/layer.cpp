@@ -88,10 +88,11 @@ public:
             to = span.start + ramp_;
             push(from, std::vector<double>(target.size(), 0.0));
         } else {
-            // A ramp centred between the two PWs, starting no earlier than the last knot.
+            // A ramp centred between the two PWs, starting no earlier than the last ramp's
+            // end (later, after a PW shorter than the ramp), and always of the full length.
             const Ticks middle = last_end_ + (span.start - last_end_) / 2;
             from = std::max(middle - ramp_ / 2, last_time_);
-            to = std::max(from, middle + ramp_ - ramp_ / 2);
+            to = from + ramp_;
             push(from, *last_);
         }
         push(to, target);

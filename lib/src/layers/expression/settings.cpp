@@ -112,13 +112,13 @@ void expression_select_settings(SettingRows& rows) {
         open_low(0, 1.5, "", "the whole [0, 1] square lies within 1.5 of any of its points"),
         [](auto& s) -> auto& { return s.expression.full_distance; }));
     constexpr std::array<const char*, 6> kWhere{
-        "P high (Russell and Mehrabian 1977: joy is pleasant)",
+        "P high, A above the middle (Russell and Mehrabian 1977: joy is pleasant and aroused)",
         "P low, A low (sadness is unpleasant and calm)",
         "P low, A high (anger is unpleasant and aroused; Mehrabian 1996 tells it from fear by "
         "dominance, which the annotation lacks)",
         "P low, A high, less unpleasant than anger here (fapgen decision)",
         "P low, A middle (disgust is unpleasant, moderately aroused)",
-        "A high, P above the middle (surprise is highly aroused)"};
+        "A high, P in the middle (surprise is highly aroused, neither pleasant nor unpleasant)"};
     for (std::size_t i = 0; i < 6; ++i) {
         const FacialExpressionInfo& info =
             facial_expression_info(static_cast<FacialExpression>(i + 1));
