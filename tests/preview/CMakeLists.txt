@@ -31,8 +31,9 @@ if(NOT FAPGEN_CHROMIUM)
   return()
 endif()
 # The example with its speech: the head and lip FAPs drawn, the audio clock, the plot's cursor,
-# the screenshot; a FAP 1 stream drawn with the viseme shapes; yaw, roll, lids and brows.
-foreach(case fap viseme face)
+# the screenshot; a FAP 1 stream drawn with the viseme shapes; yaw, roll, lids and brows; the
+# living face's gaze, idle head, expression and FAP 2.
+foreach(case fap viseme face living)
   add_test(NAME preview.browser_${case}
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/preview_page_test.py
                    ${preview_common} --chromium ${FAPGEN_CHROMIUM} --case ${case}

@@ -12,6 +12,11 @@
   --case face     a hand-written stream: head yaw and roll, eyelids and brows as drawn
   --case viseme   a FAP 1 stream (--lips viseme): the mouth drawn from the lip layer's viseme
                   shapes (read from `fapgen model`) closes on the bilabials, opens on the vowels
+  --case living   the example with gaze, idle head and expression (--gaze saccades --idle sway
+                  --expression fap): at the frames of the largest gaze, head yaw and roll, smile,
+                  cheek lift, eye widening and brow lift, the pupils, head, lip corners, cheeks,
+                  lids and brows drawn as the stream's FAPs; and --expression select: FAP 2 shown
+                  by name and intensity, its joy and surprise drawn on the corners and brows
 
 The browser is driven over the Chrome DevTools protocol on --remote-debugging-pipe (file
 descriptors 3 and 4, NUL-separated JSON), with the standard library only. The speech comes from
@@ -57,11 +62,12 @@ def run(cmd, **kw):
 # ----------------------------------------------------------------------------- the oracle
 
 def read_fap(path):
-    """{'fps', 'frames', 'values': {fap: {frame: value}}, 'visemes': {frame: (s1, s2, blend)}}"""
+    """{'fps', 'frames', 'values': {fap: {frame: value}}, 'visemes': {frame: (s1, s2, blend)},
+    'expressions': {frame: (select1, intensity1, select2, intensity2)}}"""
     lines = [l.split() for l in open(path, encoding="utf-8")
              if l.strip() and not l.lstrip().startswith("#")]
     header = lines[0]
-    out = {"fps": float(header[2]), "frames": 0, "values": {}, "visemes": {}}
+    out = {"fps": float(header[2]), "frames": 0, "values": {}, "visemes": {}, "expressions": {}}
     i = 1
     while i + 1 < len(lines):
         mask = [int(x) for x in lines[i][:68]]
@@ -75,6 +81,7 @@ def read_fap(path):
                 out["visemes"][k] = tuple(int(x) for x in fields[pos:pos + 3])
                 pos += 4
             elif fap == 2:
+                out["expressions"][k] = tuple(int(x) for x in fields[pos:pos + 4])
                 pos += 6
             else:
                 out["values"].setdefault(fap, {})[k] = float(fields[pos])
@@ -660,6 +667,97 @@ def case_face(args, work):
         browser.close()
 
 
+# How the page shows FAP 2 (preview.js, EXPRESSION_SHAPES; docs/preview.md): at intensity 63,
+# joy raises the corners (12) by 150, surprise the middle brows (33) by 350.
+PAGE_JOY_CORNER = 150
+PAGE_SURPRISE_BROW = 350
+
+
+def case_living(args, work):
+    timing = os.path.join(args.examples, "victoria-peak.txt")
+    stream = synth(args, work, timing, ["--gaze", "saccades", "--idle", "sway", "--expression",
+                                        "fap"], "living.fap")
+    fap = read_fap(stream)
+    values = fap["values"]
+    v = lambda f, k: values.get(f, {}).get(k, 0)
+    for f in (23, 24, 25, 26, 49, 50, 12, 19, 33, 41):
+        if f not in values:
+            fail("the living stream does not animate FAP {}".format(f))
+    frames = range(fap["frames"])
+    chosen = {
+        "gaze away": max(frames, key=lambda k: abs(v(23, k))),
+        "gaze pitch": max(frames, key=lambda k: abs(v(25, k))),
+        "head yaw": max(frames, key=lambda k: abs(v(49, k))),
+        "head roll": max(frames, key=lambda k: abs(v(50, k))),
+        "smile": max(frames, key=lambda k: v(12, k)),
+        "cheeks": max(frames, key=lambda k: v(41, k)),
+        "eyes widened": min(frames, key=lambda k: v(19, k)),
+        "brows": max(frames, key=lambda k: v(33, k)),
+    }
+    page = preview(args, stream, os.path.join(work, "living.html"), [])
+    browser = open_page(args, work, page)
+    try:
+        for label, k in chosen.items():
+            d = browser.evaluate("fapgen.seek({}); fapgen.drawn()".format(k))
+            closure = lambda top, bottom: (max(-3, v(top, k) * 20 / 1024) +
+                                           max(-3, v(bottom, k) * 20 / 1024)) / 20
+            want = {
+                "gazeYawLeftDeg": v(23, k) * AU_DEG, "gazeYawRightDeg": v(24, k) * AU_DEG,
+                "gazePitchLeftDeg": v(25, k) * AU_DEG, "gazePitchRightDeg": v(26, k) * AU_DEG,
+                "headYawDeg": v(49, k) * AU_DEG, "headRollDeg": v(50, k) * AU_DEG,
+                "headPitchDeg": v(48, k) * AU_DEG,
+                "cornerLiftLeft": v(12, k), "cornerLiftRight": v(13, k),
+                "cheekLiftLeft": v(41, k), "cheekLiftRight": v(42, k),
+                "eyelidClosureLeft": closure(19, 21), "eyelidClosureRight": closure(20, 22),
+                "browRaiseLeft": v(33, k), "browRaiseRight": v(34, k),
+            }
+            for key, value in want.items():
+                tol = 0.002 if key.endswith("Deg") else 0.01 if "Closure" in key else 0.1
+                if abs(d[key] - value) > tol:
+                    fail("{} (frame {}): {} drawn {}, the stream gives {}".format(
+                        label, k, key, d[key], value))
+        if abs(v(23, chosen["gaze away"])) < 2 * 1745:
+            fail("no saccade of 2 degrees or more in the stream")
+        if v(12, chosen["smile"]) < 100 or v(19, chosen["eyes widened"]) > -50:
+            fail("no smile or no widening in the stream")
+
+        stream = synth(args, work, timing, ["--expression", "select"], "select.fap")
+        fap = read_fap(stream)
+        values = fap["values"]
+        shown = fap["expressions"]
+        if len(shown) != fap["frames"]:
+            fail("the --expression select stream carries FAP 2 in {} of {} frames".format(
+                len(shown), fap["frames"]))
+        page = preview(args, stream, os.path.join(work, "select.html"), [])
+        browser.navigate("file://" + os.path.abspath(page))
+        names = ["neutral", "joy", "sadness", "anger", "fear", "disgust", "surprise"]
+        checked = set()
+        for k, (s1, i1, s2, i2) in sorted(shown.items()):
+            if i1 == 0 or i2 != 0 or s1 not in (1, 6) or s1 in checked:
+                continue
+            d = browser.evaluate("fapgen.seek({}); fapgen.drawn()".format(k))
+            if d["expression"] != "FAP 2: {} {}".format(names[s1], i1):
+                fail("frame {}: FAP 2 ({}, {}) shown as '{}'".format(k, s1, i1, d["expression"]))
+            if s1 == 1:
+                want = v(12, k) + PAGE_JOY_CORNER * i1 / 63
+                got = d["cornerLiftLeft"]
+            else:
+                want = v(33, k) + PAGE_SURPRISE_BROW * i1 / 63
+                got = d["browRaiseLeft"]
+            if abs(got - want) > 0.1:
+                fail("frame {}: {} {} drawn {}, expected {}".format(k, names[s1], i1, got, want))
+            checked.add(s1)
+        if checked != {1, 6}:
+            fail("the example's FAP 2 shows no frame of joy or surprise alone: {}".format(checked))
+        errors = browser.errors()
+        if errors:
+            fail("the page logged errors:\n" + "\n".join(errors))
+        print("living: gaze, head yaw and roll, smile, cheeks, lids and brows drawn as the "
+              "stream's FAPs; FAP 2 shown and drawn")
+    finally:
+        browser.close()
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--fapgen")
@@ -667,7 +765,7 @@ def main():
     p.add_argument("--chromium")
     p.add_argument("--examples")
     p.add_argument("--work")
-    p.add_argument("--case", choices=["offline", "errors", "fap", "viseme", "face"])
+    p.add_argument("--case", choices=["offline", "errors", "fap", "viseme", "face", "living"])
     p.add_argument("--screenshot")
     p.add_argument("--check-offline", metavar="PAGE", help="scan one page and exit")
     args = p.parse_args()
@@ -677,7 +775,7 @@ def main():
     shutil.rmtree(args.work, ignore_errors=True)
     os.makedirs(args.work)
     {"offline": case_offline, "errors": case_errors, "fap": case_fap,
-     "viseme": case_viseme, "face": case_face}[args.case](args, args.work)
+     "viseme": case_viseme, "face": case_face, "living": case_living}[args.case](args, args.work)
 
 
 if __name__ == "__main__":

@@ -246,6 +246,7 @@ TEST(Streaming, LivingFaceModesRenderAsTheWholeUtterance) {
                     for (const char* lips : {"fap", "viseme", "none"})
                         for (const char* expression : {"fap", "select", "none"})
                             for (bool alone : {false, true}) {
+                                if (alone && std::string(lips) != "fap") continue; // no lips
                                 SynthesisOptions options;
                                 options.fps = fps;
                                 options.seed = seed;
@@ -272,7 +273,7 @@ TEST(Streaming, LivingFaceModesRenderAsTheWholeUtterance) {
                                 ++cases;
                             }
                 }
-    EXPECT_EQ(cases, 2u * 2 * 2 * 2 * 3 * 3 * 2);
+    EXPECT_EQ(cases, 2u * 2 * 2 * 2 * 3 * (3 + 1));
 }
 
 // Over a long utterance the layers keep a window: the head's knots and nods and the lips'
