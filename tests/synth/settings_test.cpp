@@ -111,6 +111,45 @@ ModelSettings changed_settings() {
     x.medial_share = 0.2;
     x.diphthong_first_share = 0.55;
     x.triphthong_shares = {0.3, 0.5, 0.2};
+    // The living face: every number moved, the relations kept (min <= max, the neutral radius
+    // inside the full distance, distinct expression points).
+    GazeSettings& g = s.gaze;
+    g.probability = 0.25;
+    g.amplitude_min = 1.5;
+    g.amplitude_max = 12;
+    g.pitch_max = 2.5;
+    g.duration_base = 25;
+    g.duration_per_degree = 2.5;
+    g.hold_min = 300;
+    g.hold_max = 2000;
+    for (std::size_t i = 0; i < s.idle.yaw.size(); ++i) {
+        s.idle.yaw[i] = {0.5 + static_cast<double>(i), 3.0 + static_cast<double>(i)};
+        s.idle.roll[i] = {0.25 + static_cast<double>(i), 5.0 + static_cast<double>(i)};
+    }
+    s.idle.period_jitter = 0.3;
+    s.idle.fade_in = 500;
+    ExpressionSettings& e = s.expression;
+    for (std::size_t i = 0; i < e.points.size(); ++i) {
+        const double d = 0.05 * static_cast<double>(i + 1);
+        ExpressionPoint& p = e.points[i];
+        p = {p.pleasure == 0 ? d : 1 - d, p.arousal == 0 ? d : 1 - d, {0.5 + d, 0.4 + d, 0.3 + d}};
+    }
+    e.corner_lift = 120;
+    e.corner_stretch = 90;
+    e.cheek_lift = 100;
+    e.cheek_puff = 20;
+    e.lid_raise = 80;
+    e.brow_inner = 100;
+    e.brow_middle = 130;
+    e.brow_outer = 90;
+    e.ramp = 250;
+    e.neutral_pleasure = 0.45;
+    e.neutral_arousal = 0.55;
+    e.neutral_radius = 0.2;
+    e.full_distance = 0.6;
+    for (std::size_t i = 0; i < e.prototypes.size(); ++i)
+        e.prototypes[i] = {0.1 * static_cast<double>(i) + 0.05,
+                           0.95 - 0.1 * static_cast<double>(i)};
     return s;
 }
 
@@ -133,6 +172,17 @@ TEST(Settings, FileHasTheTomlLayout) {
     for (std::string t :
          {"closure", "labiodental", "pause", "lead", "vowel", "outer_lower_lip", "split"})
         expected.push_back("[lips." + t + "]");
+    expected.push_back("[gaze]");
+    expected.push_back("[idle]");
+    for (std::string axis : {"yaw", "roll"})
+        for (int i = 1; i <= 3; ++i)
+            expected.push_back("[idle." + axis + std::to_string(i) + "]");
+    for (int i = 1; i <= 4; ++i)
+        expected.push_back("[expression.point" + std::to_string(i) + "]");
+    for (std::string t : {"smile", "eyes", "brows", "ramp", "select"})
+        expected.push_back("[expression." + t + "]");
+    for (std::string e : {"joy", "sadness", "anger", "fear", "disgust", "surprise"})
+        expected.push_back("[expression.select." + e + "]");
     EXPECT_EQ(tables, expected);
     for (std::string line :
          {"\nnominal_syllable = 0.2 ",
@@ -230,8 +280,11 @@ TEST(Settings, TableRowsAreComplete) {
         EXPECT_EQ(find_setting(row.key()), &row);
     }
     // Every member of ModelSettings: the head's, then the lips' targets (15 visemes x 7),
-    // dominance (exponent, window; 9 classes x 4 groups x 3), rules (10) and split (22).
-    EXPECT_EQ(keys.size(), 1u + 1 + 1 + 4 + 4 * 5 + 3 + 2 + 15 * 7 + 2 + 9 * 4 * 3 + 10 + 22);
+    // dominance (exponent, window; 9 classes x 4 groups x 3), rules (10) and split (22); the
+    // gaze (8), the idle head (2 + 6 components x 2) and the expression (4 points x 5, 8
+    // sizes, the ramp, 4 of FAP 2's and 6 prototypes x 2).
+    EXPECT_EQ(keys.size(), 1u + 1 + 1 + 4 + 4 * 5 + 3 + 2 + 15 * 7 + 2 + 9 * 4 * 3 + 10 + 22 + 8 +
+                               2 + 6 * 2 + 4 * 5 + 8 + 1 + 4 + 6 * 2);
     EXPECT_TRUE(is_setting_table("head"));
     EXPECT_TRUE(is_setting_table("head.point4"));
     EXPECT_FALSE(is_setting_table("head.point5"));
@@ -332,7 +385,7 @@ TEST(Settings, RedefinedTablesAtTheSecond) {
 TEST(Settings, UnknownTablesAndKeysAtTheKey) {
     expect_problem("[head.point5]\namp_min = 0.1\n", "unknown-setting", 1, 7,
                    "found [head.point5]; did you mean [head.point");
-    expect_problem("[eyes]\n", "unknown-setting", 1, 2, "the tables are [timing], ");
+    expect_problem("[voice]\n", "unknown-setting", 1, 2, "the tables are [timing], ");
     expect_problem("[lips.targets.ah]\nopen_jaw = 1\n", "unknown-setting", 1, 15,
                    "found [lips.targets.ah]; did you mean [lips.targets.");
     expect_problem("[head.blend]\nslope_limt = 0.5\n", "unknown-setting", 2, 1,
