@@ -15,8 +15,9 @@
   --case living   the example with gaze, idle head and expression (--gaze saccades --idle sway
                   --expression fap): at the frames of the largest gaze, head yaw and roll, smile,
                   cheek lift, eye widening and brow lift, the pupils, head, lip corners, cheeks,
-                  lids and brows drawn as the stream's FAPs; and --expression select: FAP 2 shown
-                  by name and intensity, its joy and surprise drawn on the corners and brows
+                  lids and brows drawn as the stream's FAPs; and --expression select (the third
+                  PW made (0.5, 1)): FAP 2 shown by name and intensity, its joy and surprise drawn
+                  on the corners and brows
 
 The browser is driven over the Chrome DevTools protocol on --remote-debugging-pipe (file
 descriptors 3 and 4, NUL-separated JSON), with the standard library only. The speech comes from
@@ -721,7 +722,19 @@ def case_living(args, work):
         if v(12, chosen["smile"]) < 100 or v(19, chosen["eyes widened"]) > -50:
             fail("no smile or no widening in the stream")
 
-        stream = synth(args, work, timing, ["--expression", "select"], "select.fap")
+        # The example with its third PW made (0.5, 1): surprise, beside the example's joy.
+        pw = os.path.join(work, "surprise.pw")
+        with open(os.path.join(args.examples, "victoria-peak.pw"), encoding="utf-8") as f:
+            lines = f.read().splitlines()
+        words = [i for i, l in enumerate(lines) if l.strip() and not l.lstrip().startswith("#")]
+        third = lines[words[2]].split()
+        third[1:3] = ["0.5", "1"]
+        lines[words[2]] = " ".join(third)
+        with open(pw, "w", encoding="utf-8") as f:
+            f.write("\n".join(lines) + "\n")
+        stream = os.path.join(work, "select.fap")
+        run([args.fapgen, "synth", "--pw", pw, "--timing", timing, "--expression", "select",
+             "-o", stream])
         fap = read_fap(stream)
         values = fap["values"]
         shown = fap["expressions"]
@@ -748,7 +761,7 @@ def case_living(args, work):
                 fail("frame {}: {} {} drawn {}, expected {}".format(k, names[s1], i1, got, want))
             checked.add(s1)
         if checked != {1, 6}:
-            fail("the example's FAP 2 shows no frame of joy or surprise alone: {}".format(checked))
+            fail("the stream's FAP 2 shows no frame of joy or surprise alone: {}".format(checked))
         errors = browser.errors()
         if errors:
             fail("the page logged errors:\n" + "\n".join(errors))
