@@ -38,25 +38,74 @@ const EXPRESSION_NAMES = [ "neutral", "joy", "sadness", "anger", "fear", "disgus
 // How the page shows FAP 2 (it renders expressions itself, as Greta and visage do): each
 // expression's low-level FAPs at intensity 63, scaled by intensity / 63; two selects add.
 const EXPRESSION_SHAPES = {
-    1 : {6 : 110, 7 : 110, 12 : 150, 13 : 150, 41 : 150, 42 : 150, 53 : 110, 54 : 110, 59 : 150,
-         60 : 150},
-    2 : {12 : -100, 13 : -100, 59 : -100, 60 : -100, 19 : 150, 20 : 150, 31 : 150, 32 : 150,
-         35 : -60, 36 : -60},
-    3 : {31 : -150, 32 : -150, 33 : -120, 34 : -120, 35 : -40, 36 : -40, 19 : -60, 20 : -60,
-         12 : -40, 13 : -40},
-    4 : {31 : 300, 32 : 300, 33 : 250, 34 : 250, 35 : 200, 36 : 200, 19 : -150, 20 : -150,
-         6 : 60, 7 : 60},
-    5 : {12 : -60, 13 : -60, 59 : -60, 60 : -60, 31 : -100, 32 : -100, 41 : 80, 42 : 80,
-         21 : 100, 22 : 100},
-    6 : {31 : 350, 32 : 350, 33 : 350, 34 : 350, 35 : 300, 36 : 300, 19 : -200, 20 : -200,
-         3 : 200},
+    1 : {
+        6 : 110,
+        7 : 110,
+        12 : 150,
+        13 : 150,
+        41 : 150,
+        42 : 150,
+        53 : 110,
+        54 : 110,
+        59 : 150,
+        60 : 150
+    },
+    2 : {
+        12 : -100,
+        13 : -100,
+        59 : -100,
+        60 : -100,
+        19 : 150,
+        20 : 150,
+        31 : 150,
+        32 : 150,
+        35 : -60,
+        36 : -60
+    },
+    3 : {
+        31 : -150,
+        32 : -150,
+        33 : -120,
+        34 : -120,
+        35 : -40,
+        36 : -40,
+        19 : -60,
+        20 : -60,
+        12 : -40,
+        13 : -40
+    },
+    4 : {
+        31 : 300,
+        32 : 300,
+        33 : 250,
+        34 : 250,
+        35 : 200,
+        36 : 200,
+        19 : -150,
+        20 : -150,
+        6 : 60,
+        7 : 60
+    },
+    5 : {
+        12 : -60,
+        13 : -60,
+        59 : -60,
+        60 : -60,
+        31 : -100,
+        32 : -100,
+        41 : 80,
+        42 : 80,
+        21 : 100,
+        22 : 100
+    },
+    6 : {31 : 350, 32 : 350, 33 : 350, 34 : 350, 35 : 300, 36 : 300, 19 : -200, 20 : -200, 3 : 200},
 };
 let offsets = new Map(); // the expression's FAPs in the frame being drawn
 function expressionOffsets(k) {
     const out = new Map();
     const e = expressions ? expressions[k] : null;
     if (!e) return out;
-    for (const [select, intensity] of [ [ e[0], e[1] ], [ e[2], e[3] ] ]) {
+    for (const [select, intensity] of [[ e[0], e[1] ], [ e[2], e[3] ]]) {
         const shape = EXPRESSION_SHAPES[select];
         if (!shape) continue;
         for (const f in shape)
@@ -381,7 +430,8 @@ const rows = new Map();
     if (visemes)
         html += '<tr data-fap="1"><td>1</td><td>viseme</td><td class="value"></td><td></td></tr>';
     if (expressions)
-        html += '<tr data-fap="2"><td>2</td><td>expression</td><td class="value"></td><td></td></tr>';
+        html +=
+            '<tr data-fap="2"><td>2</td><td>expression</td><td class="value"></td><td></td></tr>';
     for (const f of shown) {
         const i = info.get(f);
         html += '<tr data-fap="' + f + '"><td>' + f + "</td><td>" + i.name +
@@ -391,11 +441,11 @@ const rows = new Map();
     for (const row of document.querySelectorAll("#values tbody tr"))
         rows.set(Number(row.dataset.fap), row);
 }
-$("summary").textContent = data.name + " \u00b7 " + data.fps + " fps \u00b7 " + data.frames +
-                           " frames (" + (data.frames / fps).toFixed(2) + " s) \u00b7 " +
-                           shown.length + (shown.length === 1 ? " FAP" : " FAPs") +
-                           (visemes ? " and visemes" : "") + (expressions ? " and expressions" : "") +
-                           (data.audio ? " \u00b7 with audio" : "");
+$("summary").textContent =
+    data.name + " \u00b7 " + data.fps + " fps \u00b7 " + data.frames + " frames (" +
+    (data.frames / fps).toFixed(2) + " s) \u00b7 " + shown.length +
+    (shown.length === 1 ? " FAP" : " FAPs") + (visemes ? " and visemes" : "") +
+    (expressions ? " and expressions" : "") + (data.audio ? " \u00b7 with audio" : "");
 
 function showValues(k) {
     for (const [f, row] of rows) {
@@ -404,7 +454,8 @@ function showValues(k) {
         if (f === 2) {
             const e = expressions[k];
             if (e) {
-                text = EXPRESSION_NAMES[e[0]] + " " + e[1] + " / " + EXPRESSION_NAMES[e[2]] + " " + e[3];
+                text = EXPRESSION_NAMES[e[0]] + " " + e[1] + " / " + EXPRESSION_NAMES[e[2]] + " " +
+                       e[3];
                 idle = false;
             }
         } else if (f === 1) {
