@@ -18,7 +18,7 @@ endfunction()
 run(${FAPGEN} synth --pw ${examples}/victoria-peak.pw --timing ${examples}/victoria-peak.txt
     --living --seed 5 --name victoria-peak.fap -q -o ${WORK}/living.fap)
 run(${FAPGEN} plot ${WORK}/living.fap --pw ${examples}/victoria-peak.pw
-    --timing ${examples}/victoria-peak.txt --faps 48,19,31,3
+    --timing ${examples}/victoria-peak.txt --faps 48,19,31,12,3
     --title "victoria-peak: the living face (fapgen synth --living)" -o ${WORK}/current.svg)
 execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files ${WORK}/current.svg ${picture}.svg
                 RESULT_VARIABLE differ)

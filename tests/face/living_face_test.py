@@ -15,7 +15,9 @@ synthesizes it with `--living`, reads the .fap text itself and checks, against t
   0.7 or more, and starts before that syllable,
 - the blink rate rises with arousal (the same PWs at arousal 0.1 and 0.9),
 - the same seed gives the same bytes, another seed other blinks,
-- --living changes neither FAP 48 (`fapgen diff --only 48`) nor any lip FAP, and a layer's own
+- the blinks and brows change neither FAP 48 (`fapgen diff --only 48`) nor any lip FAP, the
+  whole --living face neither FAP 48 nor the lips' closure FAPs, and its blinks close fully under
+  the widened eyes of high arousal; a layer's own
   option wins over it,
 - the stream validates strictly for every player,
 - `fapgen analyze --format json` counts the blinks and their places and the raises as this
@@ -183,7 +185,10 @@ def rate(frames, blinks):
 
 # ---------------------------------------------------------------------------- the 10 minutes
 words, end = write_inputs("ten", generate(600, 1))
-living = synth("ten", "living.fap", "--living")
+# The blink and brow layers alone, as --living turns them on: their statistics; the whole
+# living face (gaze, idle head and expression too) is checked further down.
+BLINKS_AND_BROWS = ("--blink", "conversation", "--brows", "prosodic")
+living = synth("ten", "living.fap", *BLINKS_AND_BROWS)
 plain = synth("ten", "plain.fap")
 frames = read_fap(living)
 blinks = blinks_of(frames)
@@ -275,8 +280,27 @@ check(lip_changes == 0, f"{lip_changes} lip FAP values differ with --living")
 check(not any(fap in f for f in plain_frames for fap in list(range(19, 23)) + list(range(31, 37))),
       "the stream without --living moves lids or brows")
 
+# The whole living face: the expression widens the eyes at high arousal, and every blink still
+# closes both eyes; head pitch and the lips' closure FAPs stay as they were (the smile adds to
+# the lip corners, which the lips share).
+CLOSURE_FAPS = [3, 4, 5, 8, 9, 10, 11, 51, 52, 55, 56, 57, 58]
+whole_face = synth("ten", "whole-face.fap", "--living")
+whole_frames = read_fap(whole_face)
+whole_blinks = blinks_of(whole_frames)
+check(len(whole_blinks) > 0 and all(b[2] is not None for b in whole_blinks),
+      f"{sum(1 for b in whole_blinks if b[2] is None)} of {len(whole_blinks)} blinks never close "
+      "both eyes with --living")
+check(any(f.get(19, 0) < 0 for f in whole_frames), "--living never widens the eyes")
+diff = subprocess.run([FAPGEN, "diff", "--only", "48", "-q", plain, whole_face],
+                      stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+check(diff.returncode == 0, "--living: fapgen diff --only 48 finds a difference: " + diff.stdout[-300:])
+closure_changes = sum(1 for a, b in zip(plain_frames, whole_frames)
+                      for fap in CLOSURE_FAPS if a.get(fap) != b.get(fap))
+check(closure_changes == 0, f"{closure_changes} closure FAP values differ with --living")
+
 # A layer's own option wins over --living.
-no_blinks = read_fap(synth("ten", "no-blinks.fap", "--living", "--blink", "none"))
+no_blinks = read_fap(synth("ten", "no-blinks.fap", "--living", "--blink", "none", "--gaze", "none",
+                           "--idle", "none", "--expression", "none"))
 check(not any(19 in f for f in no_blinks), "--blink none --living still blinks")
 check(any(31 in f for f in no_blinks), "--blink none --living has no brows")
 # Each layer draws its own numbers: turning the blinks off leaves the brows as they were.
@@ -286,9 +310,9 @@ check(brows_of(no_blinks) == brows_of(frames), "turning the blinks off changes t
 # Determinism.
 with open(living, "rb") as f:
     living_bytes = f.read()
-with open(synth("ten", "again.fap", "--living"), "rb") as f:
+with open(synth("ten", "again.fap", *BLINKS_AND_BROWS), "rb") as f:
     check(f.read() == living_bytes, "the same seed gives other bytes")
-other = blinks_of(read_fap(synth("ten", "seed2.fap", "--living", "--seed", "2")))
+other = blinks_of(read_fap(synth("ten", "seed2.fap", *BLINKS_AND_BROWS, "--seed", "2")))
 check([b[0] for b in other] != [b[0] for b in blinks], "another seed gives the same blinks")
 
 # Every player reads it.

@@ -1,6 +1,8 @@
 #include "calibrate/csv.hpp"
 
 #include "common/text.hpp"
+#include "fapgen/fap/text_input.hpp"
+#include "fapgen/fap/utf8.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -63,9 +65,10 @@ std::vector<Cell> split(std::string_view line) {
 }
 
 bool Lines::next() {
-    while (text::read_line(in_, line_)) {
+    while (fap::read_line(in_, line_, file_, number_ + 1)) {
         ++number_;
-        if (number_ == 1 && line_.starts_with("\xEF\xBB\xBF")) line_.erase(0, 3);
+        if (number_ == 1 && line_.starts_with(fap::utf8::kByteOrderMark))
+            line_.erase(0, fap::utf8::kByteOrderMark.size());
         if (std::all_of(line_.begin(), line_.end(), blank)) continue;
         return true;
     }

@@ -2,6 +2,7 @@
 // and a .fap stream's FAP 48 as a track.
 #include "calibrate/readers.hpp"
 #include "fapgen/fap/reader.hpp"
+#include "fapgen/fap/text_input.hpp"
 
 #include <array>
 #include <fmt/format.h>
@@ -121,24 +122,19 @@ HeadTrack read_track(std::istream& in, const std::string& file_name,
                      const TrackReadOptions& options, TrackFormat* format_read) {
     // The first line decides the format; a .fap stream is then read from the start.
     std::string first;
-    std::getline(in, first);
+    fap::read_line(in, first, file_name, 1);
     if (in.bad())
         throw error_at({file_name, 0, 0}, "", 1, "read-error",
                        "expected a readable file, found a read error");
     if (first.empty() && in.eof())
         throw error_at({file_name, 1, 1}, "", 1, "track-empty",
                        "expected a head track, found an empty file");
-    if (!first.empty() && first.back() == '\r') first.pop_back();
     const TrackFormat format =
         options.format ? *options.format : sniff_track_format(first, file_name);
     if (format_read) *format_read = format;
     if (format == TrackFormat::fap) {
         std::stringstream whole;
-        whole << first << '\n';
-        if (in.peek() != std::char_traits<char>::eof()) whole << in.rdbuf();
-        if (in.bad())
-            throw error_at({file_name, 0, 0}, "", 1, "read-error",
-                           "expected a readable file, found a read error");
+        whole << first << '\n' << fap::read_whole(in, file_name);
         return track_readers::read_fap_track(whole, file_name, options, first);
     }
     std::istringstream header_line(first + "\n");

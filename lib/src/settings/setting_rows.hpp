@@ -74,4 +74,9 @@ void lips_layer_settings(SettingRows& rows);  // all of the lips', as LayerInfo:
 void blink_layer_settings(SettingRows& rows); // [blink]
 void brows_layer_settings(SettingRows& rows); // [brows]
 
+// The living face's gaze, idle head and expression (docs/face.md).
+void gaze_layer_settings(SettingRows& rows);       // [gaze]
+void idle_layer_settings(SettingRows& rows);       // [idle], [idle.yaw1] ... [idle.roll3]
+void expression_layer_settings(SettingRows& rows); // [expression.*]
+
 } // namespace fapgen::synth::settings
