@@ -11,6 +11,18 @@ option(FAPGEN_BUILD_TESTS "Build fapgen's unit and conformance tests" ${FAPGEN_T
 option(FAPGEN_INSTALL "Generate fapgen's install rules" ${FAPGEN_TOP_LEVEL})
 option(FAPGEN_BUILD_SPEAK "Build fapgen-speak (GPL-3, links libespeak-ng)" ${FAPGEN_TOP_LEVEL})
 set(FAPGEN_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined")
+option(FAPGEN_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only; docs/fuzzing.md)" OFF)
+if(FAPGEN_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "fapgen: FAPGEN_FUZZ needs clang (libFuzzer), found "
+                        "${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER}; configure with "
+                        "-DCMAKE_CXX_COMPILER=clang++-14 (Debian: clang-14 libclang-rt-14-dev)")
+  endif()
+  # Everything fapgen builds is instrumented for coverage and checked by the sanitizers.
+  if(NOT FAPGEN_SANITIZE)
+    set(FAPGEN_SANITIZE address,undefined)
+  endif()
+endif()
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
@@ -33,6 +45,9 @@ function(fapgen_target_defaults target)
                                              -fno-omit-frame-pointer -fno-sanitize-recover=all)
     target_link_options(${target} PRIVATE -fsanitize=${FAPGEN_SANITIZE})
   endif()
+  if(FAPGEN_FUZZ)
+    target_compile_options(${target} PRIVATE -fsanitize=fuzzer-no-link)
+  endif()
 endfunction()
 
 add_subdirectory(fap)
@@ -43,6 +58,8 @@ if(FAPGEN_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
   add_subdirectory(conformance)
+elseif(FAPGEN_FUZZ)
+  add_subdirectory(tests/fuzz) # the fuzz targets alone (.ci/fuzz)
 endif()
 
 if(FAPGEN_INSTALL)
