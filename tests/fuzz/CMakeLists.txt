@@ -3,6 +3,11 @@
 # regression_main.cpp and runs its kept crashes (regressions/TARGET/) and seeds (seeds/TARGET.list)
 # as the test fuzz.TARGET, in every build, the sanitizer build included.
 set(FAPGEN_FUZZ_TARGETS)
+if(NOT FAPGEN_FUZZ)
+  add_library(fapgen_fuzz_runner OBJECT regression_main.cpp)
+  target_link_libraries(fapgen_fuzz_runner PRIVATE fapgen::fap)
+  fapgen_target_defaults(fapgen_fuzz_runner)
+endif()
 
 # fapgen_add_fuzz_target(NAME SOURCE [DEFINITION]): fuzz_NAME from SOURCE.
 function(fapgen_add_fuzz_target name source)
@@ -11,7 +16,7 @@ function(fapgen_add_fuzz_target name source)
     add_executable(${exe} ${source})
     target_link_options(${exe} PRIVATE -fsanitize=fuzzer)
   else()
-    add_executable(${exe} ${source} regression_main.cpp)
+    add_executable(${exe} ${source} $<TARGET_OBJECTS:fapgen_fuzz_runner>)
   endif()
   target_link_libraries(${exe} PRIVATE fapgen::synth)
   if(ARGC GREATER 2)
