@@ -1,9 +1,12 @@
 // The .fap reader as `validate` and `convert` drive it: the header, then every frame, each
-// written again by the writer (to memory) in the form of one of the players or of all of them.
+// written again by the writer (to memory) in the form of one of the players or of all of them;
+// what the writer wrote must read back with every frame in place.
 #include "fapgen/fap/reader.hpp"
 #include "fapgen/fap/writer.hpp"
 #include "fuzz_target.hpp"
 
+#include <cstdio>
+#include <cstdlib>
 #include <sstream>
 #include <string>
 
@@ -34,7 +37,21 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
             if (frame->index >= kMaxWrittenFrames) writing = false;
             if (writing) writer.write(*frame);
         }
-        if (writing && reader.header().frame_count <= kMaxWrittenFrames) writer.finish();
+        if (!writing || reader.header().frame_count > kMaxWrittenFrames) return 0;
+        writer.finish();
+        // What `convert` writes is a stream every reader takes, with every frame present.
+        std::istringstream written(out.str());
+        try {
+            fap::Reader again(written, "converted.fap");
+            std::int64_t frames = 0;
+            while (auto frame = again.next())
+                if (frame->index != frames++) std::abort();
+            if (frames != again.header().frame_count) std::abort();
+        } catch (const Error& e) {
+            std::fprintf(stderr, "the converted stream does not read back: %s\n",
+                         render(e.diagnostic()).c_str());
+            std::abort();
+        }
     } catch (const Error& e) {
         fuzz::check_located(e.diagnostic(), {"fuzz.fap"});
     }
