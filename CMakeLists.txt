@@ -24,6 +24,27 @@ include(GNUInstallDirs)
 find_package(fmt REQUIRED)
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
 
+# The video component of `fapgen calibrate` (lib/src/calibrate/video/) links OpenCV; it is built
+# by default when OpenCV is there, and asking for it without OpenCV is an error.
+set(FAPGEN_OPENCV_COMPONENTS core imgproc imgcodecs objdetect videoio)
+find_package(OpenCV 4 QUIET COMPONENTS ${FAPGEN_OPENCV_COMPONENTS})
+option(FAPGEN_BUILD_VIDEO "Build the video component of fapgen calibrate (links OpenCV)"
+       ${OpenCV_FOUND})
+if(FAPGEN_BUILD_VIDEO AND NOT OpenCV_FOUND)
+  message(FATAL_ERROR
+    "fapgen: FAPGEN_BUILD_VIDEO is ON but OpenCV 4 (${FAPGEN_OPENCV_COMPONENTS}) was not found. "
+    "Install Debian's 'libopencv-dev' and 'opencv-data' (apt-get install libopencv-dev "
+    "opencv-data), or configure with -DFAPGEN_BUILD_VIDEO=OFF to build fapgen without "
+    "`fapgen calibrate --video`.")
+elseif(FAPGEN_BUILD_VIDEO)
+  message(STATUS "fapgen: building the video component with OpenCV ${OpenCV_VERSION}")
+elseif(OpenCV_FOUND)
+  message(STATUS "fapgen: not building the video component (FAPGEN_BUILD_VIDEO is OFF)")
+else()
+  message(STATUS "fapgen: not building the video component: OpenCV 4 not found "
+                 "(apt-get install libopencv-dev opencv-data to build it)")
+endif()
+
 # Warnings and sanitizers apply to fapgen's own targets only.
 function(fapgen_target_defaults target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion

@@ -13,6 +13,9 @@ add_executable(fapgen
 target_link_libraries(fapgen PRIVATE fapgen::fap fapgen::synth Boost::program_options)
 target_compile_definitions(fapgen PRIVATE FAPGEN_VERSION="${PROJECT_VERSION}")
 fapgen_target_defaults(fapgen)
+if(FAPGEN_BUILD_VIDEO)
+  target_link_libraries(fapgen PRIVATE fapgen::video) # calibrate --video; FAPGEN_HAVE_VIDEO
+endif()
 
 if(FAPGEN_INSTALL)
   install(TARGETS fapgen EXPORT fapgenTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -3,6 +3,8 @@
 # and the stream measured, drawn and previewed.
 # Sources are globbed so that each timing format, stage or layer added beside the others is built.
 file(GLOB_RECURSE synth_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+# The video component is a library of its own (it links OpenCV), built when FAPGEN_BUILD_VIDEO.
+list(FILTER synth_sources EXCLUDE REGEX "/src/calibrate/video/")
 add_library(synth ${synth_sources})
 add_library(fapgen::synth ALIAS synth)
 set_target_properties(synth PROPERTIES OUTPUT_NAME fapgen_synth EXPORT_NAME synth
@@ -32,6 +34,10 @@ add_custom_command(
 target_sources(synth PRIVATE ${FAPGEN_PREVIEW_CPP})
 include(readings/readings.cmake) # Unihan readings table, generated at build time
 fapgen_add_readings(synth)
+
+if(FAPGEN_BUILD_VIDEO)
+  add_subdirectory(src/calibrate/video) # fapgen::video: head tracks from videos (OpenCV)
+endif()
 
 if(FAPGEN_INSTALL)
   install(TARGETS synth EXPORT fapgenTargets

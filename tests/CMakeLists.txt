@@ -24,6 +24,9 @@ add_subdirectory(preview)
 if(FAPGEN_BUILD_SPEAK)
   add_subdirectory(speak)
 endif()
+if(FAPGEN_BUILD_VIDEO)
+  add_subdirectory(calibrate/video)
+endif()
 
 # The installed package works for a project outside this tree. Its libraries would carry
 # sanitizer references the consumer does not link, so sanitizer runs leave it out.
