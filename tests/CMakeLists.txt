@@ -34,6 +34,7 @@ add_test(NAME package.consumer
          COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR}
                  -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/consumer-work -DGENERATOR=${CMAKE_GENERATOR}
+                 -DVIDEO=${FAPGEN_BUILD_VIDEO}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
 set_tests_properties(package.consumer PROPERTIES LABELS no-sanitizer)
 # The install carries the notices the README promises: fapgen's licence, Unicode's for the

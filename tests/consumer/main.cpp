@@ -4,6 +4,10 @@
 #include <fapgen/fap/reader.hpp>
 #include <fapgen/fap/writer.hpp>
 #include <sstream>
+#ifdef FAPGEN_HAVE_VIDEO
+#include <fapgen/fap/diagnostic.hpp>
+#include <fapgen/synth/video_track.hpp>
+#endif
 
 int main() {
     using namespace fapgen::fap;
@@ -29,5 +33,15 @@ int main() {
     }
     std::printf("%d frames, %s sum %.0f\n", frames,
                 std::string(fap_info(kHeadPitchFap).name).c_str(), sum);
+#ifdef FAPGEN_HAVE_VIDEO
+    // The video component links and reports a missing video as a read error.
+    try {
+        fapgen::synth::measure_video("no-such-video.avi", {});
+        return 1;
+    } catch (const fapgen::Error& e) {
+        std::printf("video: %s\n", e.diagnostic().code.c_str());
+        if (e.diagnostic().code != "read-error") return 1;
+    }
+#endif
     return frames == 3 && sum == 3000.0 ? 0 : 1;
 }

@@ -1,5 +1,6 @@
 # Installs the fapgen build into a scratch prefix, then configures, builds and runs the consumer
-# project against it. Inputs: BUILD, SOURCE, WORK, GENERATOR.
+# project against it. Inputs: BUILD, SOURCE, WORK, GENERATOR, VIDEO (ON when the video
+# component is built).
 cmake_minimum_required(VERSION 3.20)
 file(REMOVE_RECURSE ${WORK})
 function(run)
@@ -16,5 +17,8 @@ run(${CMAKE_COMMAND} --build ${WORK}/build)
 run(${WORK}/build/consumer)
 if(NOT output MATCHES "3 frames, head_pitch sum 3000")
   message(FATAL_ERROR "unexpected consumer output: ${output}")
+endif()
+if(VIDEO AND NOT output MATCHES "video: read-error")
+  message(FATAL_ERROR "the consumer did not use the video component: ${output}")
 endif()
 message(STATUS "consumer: ${output}")
