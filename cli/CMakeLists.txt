@@ -6,6 +6,8 @@ add_executable(fapgen
   progress.cpp
   fap_commands.cpp
   synth_commands.cpp
+  analysis_report.cpp
+  calibrate_command.cpp
   synth_job.cpp
   batch_command.cpp
   plot_command.cpp
