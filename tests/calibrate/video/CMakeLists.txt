@@ -44,3 +44,20 @@ foreach(heavy BoxMethodIsReportedAgainstTheRefinedThresholds FollowsTheSpeakerPa
     set_tests_properties(video.MeasureVideo.${heavy} PROPERTIES LABELS no-sanitizer)
   endif()
 endforeach()
+
+# The round trip through `fapgen calibrate --video`: a moved model synthesised over 200
+# generated PWs, made a video and calibrated back (refined, then box reported). About 4,700
+# frames measured twice: slow, and left out of the sanitizer run.
+find_package(Python3 3.11 COMPONENTS Interpreter)
+if(NOT Python3_Interpreter_FOUND)
+  message(STATUS "python3 (3.11 or later, for tomllib) not found: the video round trip of "
+                 "fapgen calibrate is left out")
+  return()
+endif()
+add_test(NAME video.calibrate_roundtrip
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/video_roundtrip.py
+                 $<TARGET_FILE:fapgen> $<TARGET_FILE:make_face_video> ${FAPGEN_PORTRAIT}
+                 ${FAPGEN_FACE_CASCADE} ${PROJECT_SOURCE_DIR}/tests/calibrate/make_utterance.py
+                 ${CMAKE_CURRENT_BINARY_DIR}/roundtrip)
+set_tests_properties(video.calibrate_roundtrip PROPERTIES LABELS "no-sanitizer;slow"
+                                                          TIMEOUT 600)

@@ -5,13 +5,15 @@
 //
 //   make_face_video --portrait JPG --cascade XML -o OUT.avi (--fap STREAM | --frames N --no-face)
 //                   [--gain AU] [--face-height PX] [--size WxH] [--fps N] [--noise SIGMA]
-//                   [--seed N] [--second-face]
+//                   [--seed N] [--second-face] [--lead-in N]
 //
 // The face height in pixels is the cascade's box height on the portrait, scaled: the tool
 // measures the portrait's face once with the cascade and scales it so that its box is
 // --face-height pixels high (default 80), and prints both. --second-face adds a smaller
 // (0.6 times), mirrored, still copy of the face on the right; --no-face writes the background
-// alone. Same arguments, same frames.
+// alone; --lead-in N starts the video with N frames of the head at rest (pitch 0) before the
+// stream's first frame, as a recording that starts before the speech. Same arguments, same
+// frames.
 #include "fapgen/fap/reader.hpp"
 
 #include <cstdio>
@@ -33,7 +35,7 @@ namespace {
 struct Options {
     std::string portrait, cascade, fap, output;
     double gain = 50000, face_height = 80, noise = 2, fps = 25;
-    int width = 320, height = 240, frames = 0;
+    int width = 320, height = 240, frames = 0, lead_in = 0;
     unsigned seed = 1;
     bool second_face = false, no_face = false;
 };
@@ -169,6 +171,7 @@ int run(const Options& o) {
     std::vector<double> pitch = o.fap.empty()
                                     ? std::vector<double>(static_cast<std::size_t>(o.frames), 0.0)
                                     : read_pitch(o, fps);
+    pitch.insert(pitch.begin(), static_cast<std::size_t>(std::max(0, o.lead_in)), 0.0);
     const cv::Mat portrait = cv::imread(o.portrait, cv::IMREAD_COLOR);
     if (portrait.empty()) throw std::runtime_error("cannot read " + o.portrait);
     const cv::Rect face = portrait_face(portrait, o.cascade);
