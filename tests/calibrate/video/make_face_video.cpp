@@ -66,6 +66,8 @@ Options parse(int argc, char** argv) {
             o.fps = std::stod(value());
         else if (a == "--frames")
             o.frames = std::stoi(value());
+        else if (a == "--lead-in")
+            o.lead_in = std::stoi(value());
         else if (a == "--seed")
             o.seed = static_cast<unsigned>(std::stoul(value()));
         else if (a == "--second-face")
