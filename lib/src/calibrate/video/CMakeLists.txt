@@ -13,19 +13,34 @@ if(NOT FAPGEN_FACE_CASCADE)
 endif()
 message(STATUS "fapgen: face cascade ${FAPGEN_FACE_CASCADE}")
 
-add_library(video face_tracker.cpp measure_video.cpp)
+# The OpenCV part is a module that measure_video loads when it is first called (a program that
+# links OpenCV's libraries starts with some 250 of them and 75 MB: every fapgen command would).
+add_library(video_module MODULE face_tracker.cpp opencv_measure.cpp)
+set_target_properties(video_module PROPERTIES OUTPUT_NAME fapgen_video_module PREFIX ""
+                                              CXX_VISIBILITY_PRESET hidden)
+target_include_directories(video_module PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
+                                                ${PROJECT_SOURCE_DIR}/lib/include)
+target_link_libraries(video_module PRIVATE fapgen::fap fmt::fmt opencv_core opencv_imgproc
+                                           opencv_objdetect opencv_videoio)
+target_compile_definitions(video_module PRIVATE FAPGEN_FACE_CASCADE="${FAPGEN_FACE_CASCADE}")
+fapgen_target_defaults(video_module)
+
+# fapgen::video: measure_video, which loads the module (installed, or this build's).
+set(module_name fapgen_video_module${CMAKE_SHARED_MODULE_SUFFIX})
+add_library(video module_loader.cpp)
 add_library(fapgen::video ALIAS video)
 set_target_properties(video PROPERTIES OUTPUT_NAME fapgen_video EXPORT_NAME video
                                        POSITION_INDEPENDENT_CODE ON)
-target_include_directories(video PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(video PUBLIC fapgen::synth
-                            PRIVATE opencv_core opencv_imgproc opencv_objdetect opencv_videoio)
+target_link_libraries(video PUBLIC fapgen::synth PRIVATE ${CMAKE_DL_LIBS})
 target_compile_definitions(video PUBLIC FAPGEN_HAVE_VIDEO
-                                 PRIVATE FAPGEN_FACE_CASCADE="${FAPGEN_FACE_CASCADE}")
+  PRIVATE FAPGEN_VIDEO_MODULE_INSTALLED="${CMAKE_INSTALL_FULL_LIBDIR}/fapgen/${module_name}"
+          FAPGEN_VIDEO_MODULE_BUILT="${CMAKE_CURRENT_BINARY_DIR}/${module_name}")
+add_dependencies(video video_module)
 fapgen_target_defaults(video)
 
 if(FAPGEN_INSTALL)
   install(TARGETS video EXPORT fapgenTargets
           ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
           LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  install(TARGETS video_module LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/fapgen)
 endif()

@@ -64,7 +64,7 @@ constexpr std::int64_t kProgressEvery = 25;
 
 } // namespace
 
-HeadTrack measure_video(const std::string& path, const VideoOptions& options) {
+HeadTrack measure_video_with_opencv(const std::string& path, const VideoOptions& options) {
     {
         std::error_code ec;
         if (std::filesystem::is_directory(path, ec))
@@ -75,6 +75,8 @@ HeadTrack measure_video(const std::string& path, const VideoOptions& options) {
                               fmt::format("cannot open: {}", std::strerror(errno)));
     }
     QuietOpenCv quiet;
+    // One thread: the cascade's candidates come in the same order, so the same boxes every run.
+    cv::setNumThreads(1);
     // FFmpeg's backend only: the others read a file name as a pipeline or an image pattern.
     cv::VideoCapture capture(path, cv::CAP_FFMPEG);
     if (!capture.isOpened())
@@ -170,3 +172,20 @@ HeadTrack measure_video(const std::string& path, const VideoOptions& options) {
 }
 
 } // namespace fapgen::synth
+
+// The module's one entry point (module_loader.cpp): the track, or the error as a Diagnostic
+// (an exception is not thrown across the module's boundary).
+extern "C" __attribute__((visibility("default"))) int
+fapgen_video_measure_v1(const std::string* path, const fapgen::synth::VideoOptions* options,
+                        fapgen::synth::HeadTrack* track, fapgen::Diagnostic* error) noexcept {
+    try {
+        *track = fapgen::synth::measure_video_with_opencv(*path, *options);
+        return 0;
+    } catch (const fapgen::Error& e) {
+        *error = e.diagnostic();
+    } catch (const std::exception& e) {
+        *error = fapgen::Diagnostic{
+            fapgen::Severity::error, {*path, 0, 0}, e.what(), "", 1, "read-error"};
+    }
+    return 1;
+}
