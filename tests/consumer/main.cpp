@@ -9,7 +9,7 @@
 #include <fapgen/synth/video_track.hpp>
 #endif
 
-int main() {
+int main(int, char** argv) {
     using namespace fapgen::fap;
     Header header;
     header.name = "consumer";
@@ -34,12 +34,12 @@ int main() {
     std::printf("%d frames, %s sum %.0f\n", frames,
                 std::string(fap_info(kHeadPitchFap).name).c_str(), sum);
 #ifdef FAPGEN_HAVE_VIDEO
-    // The video component links and reports a missing video as a read error.
+    // The video component loads its module and reports a file that is no video (this program).
     try {
-        fapgen::synth::measure_video("no-such-video.avi", {});
+        fapgen::synth::measure_video(argv[0], {});
         return 1;
     } catch (const fapgen::Error& e) {
-        std::printf("video: %s\n", e.diagnostic().code.c_str());
+        std::printf("video: %s: %s\n", e.diagnostic().code.c_str(), e.diagnostic().message.c_str());
         if (e.diagnostic().code != "read-error") return 1;
     }
 #endif
