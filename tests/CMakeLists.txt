@@ -27,6 +27,9 @@ add_subdirectory(fuzz)
 if(FAPGEN_BUILD_SPEAK)
   add_subdirectory(speak)
 endif()
+if(FAPGEN_BUILD_VIDEO)
+  add_subdirectory(calibrate/video)
+endif()
 
 # The installed package works for a project outside this tree. Its libraries would carry
 # sanitizer references the consumer does not link, so sanitizer runs leave it out.
@@ -34,6 +37,7 @@ add_test(NAME package.consumer
          COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR}
                  -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/consumer-work -DGENERATOR=${CMAKE_GENERATOR}
+                 -DVIDEO=${FAPGEN_BUILD_VIDEO}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
 set_tests_properties(package.consumer PROPERTIES LABELS no-sanitizer)
 # The install carries the notices the README promises: fapgen's licence, Unicode's for the

@@ -1,5 +1,6 @@
 # Installs the fapgen build into a scratch prefix, then configures, builds and runs the consumer
-# project against it. Inputs: BUILD, SOURCE, WORK, GENERATOR.
+# project against it. Inputs: BUILD, SOURCE, WORK, GENERATOR, VIDEO (ON when the video
+# component is built).
 cmake_minimum_required(VERSION 3.20)
 file(REMOVE_RECURSE ${WORK})
 function(run)
@@ -13,8 +14,19 @@ run(${CMAKE_COMMAND} --install ${BUILD} --prefix ${WORK}/prefix)
 run(${CMAKE_COMMAND} -S ${SOURCE} -B ${WORK}/build -G ${GENERATOR}
     -DCMAKE_PREFIX_PATH=${WORK}/prefix)
 run(${CMAKE_COMMAND} --build ${WORK}/build)
+# The installed video module, not the build tree's.
+file(GLOB_RECURSE module ${WORK}/prefix/*/fapgen_video_module.so)
+if(VIDEO)
+  if(NOT module)
+    message(FATAL_ERROR "the video module is not installed")
+  endif()
+  set(ENV{FAPGEN_VIDEO_MODULE} ${module})
+endif()
 run(${WORK}/build/consumer)
 if(NOT output MATCHES "3 frames, head_pitch sum 3000")
   message(FATAL_ERROR "unexpected consumer output: ${output}")
+endif()
+if(VIDEO AND NOT output MATCHES "video: read-error: cannot read: expected a video")
+  message(FATAL_ERROR "the consumer did not use the video component: ${output}")
 endif()
 message(STATUS "consumer: ${output}")
