@@ -57,6 +57,14 @@ bool concerns(const fap::DeviationInfo& info, const Target& target) {
     return info.players.contains(*target.player);
 }
 
+// A deviation that a targeted player cannot play at all (a crash, a hang, a misread header)
+// is an error for that target, not a warning.
+bool fatal_for(const fap::DeviationInfo& info, const Target& target) {
+    if (!target.given()) return false;
+    if (target.all) return !info.fatal.empty();
+    return info.fatal.contains(*target.player);
+}
+
 const fap::DeviationInfo* deviation_by_key(std::string_view key) {
     for (const fap::DeviationInfo& d : fap::deviation_table())
         if (d.key == key) return &d;
@@ -107,6 +115,7 @@ struct Validation {
     std::vector<Diagnostic> diagnostics; // shown warnings and notes
     std::vector<std::size_t> counts;     // how often each shown diagnostic occurred
     std::size_t warnings = 0;
+    std::size_t target_errors = 0; // deviations fatal to a targeted player
 };
 
 Validation validate_file(const std::string& path, const Target& target, bool quiet) {
@@ -130,10 +139,18 @@ Validation validate_file(const std::string& path, const Target& target, bool qui
                 const fap::DeviationInfo* info = deviation_by_key(d.code);
                 if (info && !concerns(*info, target)) continue;
                 v.diagnostics.push_back(d);
+                if (info && fatal_for(*info, target)) {
+                    Diagnostic& fatal = v.diagnostics.back();
+                    fatal.severity = Severity::error;
+                    const fap::PlayerSet hit =
+                        target.all ? info->fatal : fap::PlayerSet{*target.player};
+                    fatal.message += fmt::format(": {} cannot play this file", hit.names());
+                    ++v.target_errors;
+                }
                 v.counts.push_back(
                     info ? reader.deviations()[static_cast<std::size_t>(info->deviation)].count
                          : 1);
-                if (d.severity == Severity::warning) ++v.warnings;
+                if (v.diagnostics.back().severity == Severity::warning) ++v.warnings;
             }
         } catch (const Error& e) {
             v.error = e.diagnostic();
@@ -180,7 +197,8 @@ int run_validate_command(const std::vector<std::string>& args) {
     j.begin_object().key("files").begin_array();
     for (const std::string& path : files) {
         Validation v = validate_file(path, *target, quiet);
-        const bool valid = v.opened && !v.error && !(strict && v.warnings > 0);
+        const bool valid =
+            v.opened && !v.error && v.target_errors == 0 && !(strict && v.warnings > 0);
         if (!v.opened || (v.error && v.error->code == "read-error")) any_trouble = true;
         if (v.opened && !valid) any_invalid = true;
         if (*format == ReportFormat::json) {
@@ -225,7 +243,11 @@ int run_validate_command(const std::vector<std::string>& args) {
                        valid                                      ? "valid"
                        : v.error && v.error->code == "read-error" ? "unreadable"
                                                                   : "invalid",
-                       v.warnings > 0
+                       v.target_errors > 0
+                           ? fmt::format(" ({} error{} for the target, {} warning{})",
+                                         v.target_errors, v.target_errors == 1 ? "" : "s",
+                                         v.warnings, v.warnings == 1 ? "" : "s")
+                       : v.warnings > 0
                            ? fmt::format(" ({} warning{}{})", v.warnings,
                                          v.warnings == 1 ? "" : "s", strict ? ", --strict" : "")
                            : "");
@@ -331,6 +353,33 @@ int run_info_command(const std::vector<std::string>& args) {
 
 // ----------------------------------------------------------------------------------- convert
 
+// What convert refuses before writing anything: a version 2.0 stream without a reading of its
+// values (a 2.1 stream cannot show what every player showed), and a stream a targeted player
+// cannot play whatever its form (VREng and a frame count above 65535).
+// `header_warnings` are what the reader said about the header, where those refusals point.
+void refuse_unplayable(const fap::Header& h, const std::vector<Diagnostic>& header_warnings,
+                       std::optional<fap::Version20Reading> reading, const Target& target) {
+    const auto fail = [&](Deviation d, std::string code, std::string message) {
+        const std::string_view key = fap::deviation_info(d).key;
+        for (const Diagnostic& w : header_warnings)
+            if (w.code == key)
+                throw error_at(w.where, w.source_line, w.span, std::move(code), std::move(message));
+        throw error_at({}, "", 1, std::move(code), std::move(message));
+    };
+    if (fap::is_version_2_0(h.version) && !reading)
+        fail(Deviation::version_2_0, "version-2.0-reading",
+             "expected --version-2.0 vreng or --version-2.0 as-written: the players "
+             "disagree on the values of a version 2.0 stream (VREng divides each by "
+             "20, Xface, Greta, Greta Java and visage show them as written), and a "
+             "version 2.1 stream shows one reading on every player");
+    if (h.frame_count > fap::kVrengMaxFrameCount && target.player == Player::vreng)
+        fail(Deviation::frame_count_past_16_bits, "frame-count-over-65535",
+             fmt::format("expected at most {} frames for VREng, found {}: it stores "
+                         "the frame count in 16 bits and would play {}",
+                         fap::kVrengMaxFrameCount, h.frame_count,
+                         h.frame_count % (fap::kVrengMaxFrameCount + 1)));
+}
+
 int run_convert_command(const std::vector<std::string>& args) {
     CommandLine cl{"convert", "fapgen convert [options] IN [-o OUT]",
                    "Rewrites any readable .fap dialect in the most compatible form: version 2.1, "
@@ -339,12 +388,17 @@ int run_convert_command(const std::vector<std::string>& args) {
                    "kept; decimals are rounded to the nearest integer. With --target, writes the "
                    "form that player needs: FAPs 1 and 2 kept as 4 and 6 fields for xface, greta "
                    "and visage, as one token each for vreng and greta-java ('all' is the "
-                   "default form). The output file is complete or not written at all."};
-    std::string in_path, out_path, target_text;
+                   "default form). A version 2.0 stream needs --version-2.0: VREng divides its "
+                   "values by 20 and the other players do not, and a 2.1 stream keeps one of the "
+                   "two readings. The output file is complete or not written at all."};
+    std::string in_path, out_path, target_text, reading_text;
     cl.options.add_options()("output,o", po::value(&out_path)->default_value("-"),
                              "output file ('-' is standard output)")(
         "target", po::value(&target_text),
         fmt::format("write the form these players need: {}", target_choices()).c_str())(
+        "version-2.0", po::value(&reading_text),
+        "what the values of a version 2.0 stream mean: 'vreng' (divided by 20 and rounded, as "
+        "VREng shows them) or 'as-written' (as Xface, Greta, Greta Java and visage show them)")(
         "verbose,v", "also print what the reader warned about")("quiet,q", "no progress line")(
         "in", po::value(&in_path), "input stream ('-' is standard input)");
     cl.positional.add("in", 1);
@@ -352,6 +406,17 @@ int run_convert_command(const std::vector<std::string>& args) {
     if (auto exit = parse_command_line(cl, args, vm)) return *exit;
     auto target = parse_target(cl.command, target_text);
     if (!target) return kExitTrouble;
+    std::optional<fap::Version20Reading> reading;
+    if (reading_text == "vreng")
+        reading = fap::Version20Reading::vreng;
+    else if (reading_text == "as-written")
+        reading = fap::Version20Reading::as_written;
+    else if (!reading_text.empty()) {
+        print_usage_error(
+            cl.command,
+            fmt::format("--version-2.0: expected vreng or as-written, found '{}'", reading_text));
+        return kExitTrouble;
+    }
     if (in_path.empty()) {
         print_usage_error(cl.command, "expected an input FILE");
         return kExitTrouble;
@@ -360,17 +425,28 @@ int run_convert_command(const std::vector<std::string>& args) {
     const bool quiet = vm.count("quiet") > 0;
     InputFile input(in_path);
     fap::WriteReport report;
+    double writer_rate = 0;
+    std::int64_t frame_count = 0;
     try {
         Progress progress(input.display_name(), regular_file_size(in_path), ProgressUnit::bytes,
                           quiet);
         CountingInput counted(input.stream(), progress);
+        std::vector<Diagnostic> header_warnings;
+        bool header_read = false;
         fap::Reader reader(counted.stream(), input.display_name(), [&](const Diagnostic& d) {
+            if (!header_read) header_warnings.push_back(d);
             if (!verbose) return;
             progress.clear();
             fmt::print(stderr, "{}\n", d);
         });
+        header_read = true;
+        refuse_unplayable(reader.header(), header_warnings, reading, *target);
         fap::OutputFile output(out_path);
-        fap::Writer writer(output.stream(), reader.header(), fap::WriteOptions{target->player});
+        fap::WriteOptions options{target->player};
+        options.version_2_0 = reading.value_or(fap::Version20Reading::as_written);
+        fap::Writer writer(output.stream(), reader.header(), options);
+        writer_rate = reader.header().frame_rate;
+        frame_count = reader.header().frame_count;
         while (auto frame = reader.next())
             writer.write(*frame);
         progress.finish();
@@ -382,8 +458,29 @@ int run_convert_command(const std::vector<std::string>& args) {
     }
     const std::string& in = input.display_name();
     if (report.version_changed) fmt::print(stderr, "{}: note: version written as 2.1\n", in);
+    if (report.values_divided)
+        fmt::print(stderr,
+                   "{}: note: values divided by 20 and rounded, as VREng shows a version 2.0 "
+                   "stream: every player now shows them so\n",
+                   in);
     if (report.name_changed)
         fmt::print(stderr, "{}: note: spaces in the name written as '_'\n", in);
+    if (report.name_shortened)
+        fmt::print(stderr,
+                   "{}: note: name shortened to {} bytes, so that the header line fits the {} "
+                   "bytes VREng reads\n",
+                   in, fap::max_name_length(writer_rate), fap::kVrengHeaderBuffer);
+    if (frame_count > fap::kVrengMaxFrameCount)
+        fmt::print(stderr,
+                   "{}: warning: {}: VREng stores the frame count in 16 bits and plays only {} "
+                   "of them\n",
+                   in, frames(frame_count), frame_count % (fap::kVrengMaxFrameCount + 1));
+    if (report.high_level_past_limit > 0)
+        fmt::print(stderr,
+                   "{}: warning: FAPs 1 and 2 masked off in {} after the first {}: Greta holds "
+                   "them for {} frames only, and crashes past them\n",
+                   in, frames(report.high_level_past_limit), fap::kGretaHighLevelFrames,
+                   fap::kGretaHighLevelFrames);
     if (report.frames_filled > 0)
         fmt::print(stderr, "{}: note: {} missing from the input, written with nothing masked\n", in,
                    frames(report.frames_filled));
@@ -482,15 +579,26 @@ int run_diff_command(const std::vector<std::string>& args) {
     CommandLine cl{
         "diff", "fapgen diff [options] A B",
         "Compares two .fap streams frame by frame. A FAP masked on in one stream and off in the "
-        "other is a mask difference, never compared as 0. Version and name differences are "
-        "reported but do not make streams differ. With equal frame rates, frames are compared "
+        "other is a mask difference, never compared as 0. Name differences are reported but "
+        "do not make streams differ; nor do version differences, unless a player scales the "
+        "values of one stream and not the other's (VREng divides those of version 2.0 by 20) "
+        "and they differ as it shows them. --target compares the values as one player shows "
+        "them. With equal frame rates, frames are compared "
         "by index; with different rates the streams differ, and each frame of A is compared "
         "with the frame of B shown at that time (the latest one starting at or before it).\n"
         "Exit status: 0 equal within tolerance, 1 different, 2 trouble (usage, I/O, a file "
         "that does not parse)."};
-    std::string a_path, b_path, format_text;
+    std::string a_path, b_path, format_text, target_text;
     std::vector<std::string> tolerance_specs, only_specs;
+    std::string player_choices;
+    for (const fap::PlayerInfo& p : fap::player_table())
+        player_choices += (player_choices.empty() ? "" : "|") + std::string(p.key);
     cl.options.add_options()(
+        "target", po::value(&target_text),
+        fmt::format("compare the values as this player shows them: {} (default: as written, "
+                    "and as every player that scales them shows them)",
+                    player_choices)
+            .c_str())(
         "only", po::value(&only_specs)->composing(),
         "compare only these FAPs (numbers or names, e.g. 48 or head_pitch,open_jaw); the others "
         "are ignored, masks included; may be repeated")(
@@ -506,6 +614,15 @@ int run_diff_command(const std::vector<std::string>& args) {
     auto tolerances = parse_tolerances(tolerance_specs);
     auto only = parse_only(only_specs);
     if (!format || !tolerances || !only) return kExitTrouble;
+    std::optional<Player> shown_by;
+    if (!target_text.empty()) {
+        shown_by = fap::find_player(target_text);
+        if (!shown_by) {
+            print_usage_error(cl.command, fmt::format("--target: expected {}, found '{}'",
+                                                      player_choices, target_text));
+            return kExitTrouble;
+        }
+    }
     if (a_path.empty() || b_path.empty()) {
         print_usage_error(cl.command, "expected two files A and B");
         return kExitTrouble;
@@ -530,7 +647,7 @@ int run_diff_command(const std::vector<std::string>& args) {
         fap::Reader rb(counted_b.stream(), in_b.display_name());
         // Two regular files are read on two threads (B ahead of the comparison); a pipe
         // could block for good, and is read in step.
-        diff = fap::compare_streams(ra, rb, *tolerances, size_a && size_b);
+        diff = fap::compare_streams(ra, rb, *tolerances, size_a && size_b, shown_by);
         if (!only_specs.empty()) diff->keep_only(*only);
     } catch (const Error& e) {
         if (!quiet) fmt::print(stderr, "{}\n", e.diagnostic());
@@ -554,6 +671,16 @@ int run_diff_command(const std::vector<std::string>& args) {
             j.key("counts").value(h.counts).end_object();
         }
         j.end_array();
+        j.key("shown_by");
+        if (shown_by)
+            j.value(fap::player_info(*shown_by).key);
+        else
+            j.null();
+        j.key("scaled_by").begin_array();
+        for (const fap::PlayerInfo& p : fap::player_table())
+            if (diff->scaled_by.contains(p.player)) j.value(p.key);
+        j.end_array();
+        j.key("scaled_values_beyond_tolerance").value(diff->scaled_beyond());
         j.key("frames_compared").value(diff->frames_compared);
         j.key("values").begin_array();
         for (int fap = 1; fap <= fap::kFapCount; ++fap) {
@@ -587,7 +714,21 @@ int run_diff_command(const std::vector<std::string>& args) {
     for (const fap::HeaderDifference& h : diff->header_differences()) {
         switch (h.field) {
         case fap::HeaderField::version:
-            fmt::print("version: {} vs {} (does not count)\n", h.a, h.b);
+            if (shown_by)
+                fmt::print("version: {} vs {} (values compared as {} shows them)\n", h.a, h.b,
+                           fap::player_info(*shown_by).display);
+            else if (diff->scaled_by.empty())
+                fmt::print("version: {} vs {} (does not count)\n", h.a, h.b);
+            else if (diff->scaled_beyond() == 0)
+                fmt::print("version: {} vs {} (does not count: the values agree as {} shows "
+                           "them too)\n",
+                           h.a, h.b, diff->scaled_by.names());
+            else
+                fmt::print("version: {} vs {} (counts: {} divides the values of version 2.0 by "
+                           "20, and shows {} values differently, max {:g}, first at frame {}; "
+                           "--target compares as one player shows them)\n",
+                           h.a, h.b, diff->scaled_by.names(), diff->scaled_beyond(),
+                           diff->scaled_max(), diff->scaled_first_beyond());
             break;
         case fap::HeaderField::name:
             fmt::print("name: '{}' vs '{}' (does not count)\n", h.a, h.b);

@@ -47,7 +47,7 @@ int run_synth_command(const std::vector<std::string>& args) {
                    "fapgen synth --pw ANNOTATION [--timing TIMING|-] [-o OUT.fap|-] "
                    "[--lang yue|cmn] [--fps N] [--seed N] [--head prosodic|random|none] "
                    "[--lips fap|viseme|both|none] [--model FILE] [--strict] [--tier NAME] "
-                   "[--name NAME] [--live]",
+                   "[--name NAME] [--target PLAYER] [--live]",
                    "Writes a .fap stream of a face in layers: the lips move with the phones "
                    "(docs/lips.md), and head_pitch (FAP 48) nods once per prosodic word by the "
                    "sine model of Zhang, Wu, Meng and Cai (docs/model.md): Amp and Avg by the "
@@ -61,7 +61,10 @@ int run_synth_command(const std::vector<std::string>& args) {
                    "header announcing 1000000000 frames). Input errors are reported as "
                    "FILE:LINE:COL and exit with status 1."};
     UtteranceOptions uo;
-    std::string out_path = "-", stream_name;
+    std::string out_path = "-", stream_name, target_text;
+    std::string player_choices;
+    for (const fap::PlayerInfo& p : fap::player_table())
+        player_choices += (player_choices.empty() ? "" : "|") + std::string(p.key);
     bool strict = false, quiet = false, live = false;
     std::vector<std::string> layer_modes;
     for (const LayerInfo* layer : layer_table())
@@ -77,6 +80,11 @@ int run_synth_command(const std::vector<std::string>& args) {
         "name", po::value(&stream_name),
         "stream name in the header (default: the output file's name, or fapgen.fap on standard "
         "output); with it, the bytes do not depend on where the stream is written")(
+        "target", po::value(&target_text),
+        fmt::format("write the form this player reads, within its limits: {} (default: the "
+                    "form every player reads; FAP 1 in Xface's layout with --lips viseme or both)",
+                    player_choices)
+            .c_str())(
         "strict", po::bool_switch(&strict),
         "input a layer can only guess at is an error, not a warning (a phone no table maps)")(
         "quiet,q", po::bool_switch(&quiet), "no progress line")(
@@ -120,6 +128,15 @@ int run_synth_command(const std::vector<std::string>& args) {
         }
         seed = value;
     }
+    std::optional<fap::Player> target;
+    if (!target_text.empty()) {
+        target = fap::find_player(target_text);
+        if (!target) {
+            print_usage_error(cl.command, fmt::format("--target: expected {}, found '{}'",
+                                                      player_choices, target_text));
+            return kExitTrouble;
+        }
+    }
     if (fps < 1 || fps > 1000) {
         print_usage_error(cl.command, fmt::format("--fps: expected 1 to 1000, found {}", fps));
         return kExitTrouble;
@@ -135,6 +152,7 @@ int run_synth_command(const std::vector<std::string>& args) {
     job.strict = strict;
     job.quiet = quiet;
     job.live = live;
+    job.target = target;
     try {
         synthesize(job, [](const Diagnostic& d) { fmt::print(stderr, "{}\n", d); });
     } catch (const Error& e) {

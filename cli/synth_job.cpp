@@ -60,6 +60,7 @@ int unnamed_temporary(const std::string& out_path) {
 void write_synthesis(UtteranceStream& input, const ModelSettings& settings,
                      const SynthesisOptions& options, const DiagnosticSink& warnings,
                      const std::string& out_path, const std::string& name, bool live,
+                     std::optional<fap::Player> target,
                      const std::function<void(std::int64_t frames)>& rendered) {
     Face face = Face::streamed(input.start(), settings, options, warnings);
     fap::Header header;
@@ -71,6 +72,20 @@ void write_synthesis(UtteranceStream& input, const ModelSettings& settings,
     fap::WriteOptions write_options;
     write_options.keep_high_level =
         face.channels().writes(fap::kVisemeFap) || face.channels().writes(fap::kExpressionFap);
+    write_options.target = target;
+    // What the writer left out for the target, said once the stream is complete.
+    auto report_limits = [&](const fap::WriteReport& report) {
+        if (report.high_level_past_limit == 0 || !warnings) return;
+        Diagnostic d;
+        d.severity = Severity::warning;
+        d.where.file = out_path == "-" ? "<stdout>" : out_path;
+        d.code = "high-level-past-frame-8000";
+        d.message = fmt::format(
+            "FAP 1 masked off in the {} frames after the first {}: Greta holds FAPs 1 and 2 for "
+            "{} frames only and crashes past them (--lips fap moves the lips throughout)",
+            report.high_level_past_limit, fap::kGretaHighLevelFrames, fap::kGretaHighLevelFrames);
+        warnings(d);
+    };
     auto synthesize = [&](fap::Writer& writer, bool flush) {
         std::int64_t made = 0;
         auto sink = [&](const fap::Frame& f) {
@@ -90,7 +105,7 @@ void write_synthesis(UtteranceStream& input, const ModelSettings& settings,
         }
         face.finish(input.end());
         face.render_ready(sink);
-        writer.finish(face.frame_count());
+        report_limits(writer.finish(face.frame_count()));
     };
     if (live) {
         std::ofstream file;
@@ -122,6 +137,19 @@ void write_synthesis(UtteranceStream& input, const ModelSettings& settings,
     if (!body) throw std::runtime_error(fmt::format("{}: cannot write the frames", out_path));
     const std::size_t announced = fap::header_line(header).size();
     header.frame_count = face.frame_count();
+    if (target == fap::Player::vreng && header.frame_count > fap::kVrengMaxFrameCount)
+        throw Error(Diagnostic{
+            Severity::error,
+            {out_path == "-" ? "<stdout>" : out_path, 0, 0},
+            fmt::format("expected at most {} frames for VREng, found {} ({:.1f} s at {} fps): "
+                        "it stores the frame count in 16 bits and would play {}; nothing "
+                        "written",
+                        fap::kVrengMaxFrameCount, header.frame_count,
+                        static_cast<double>(header.frame_count) / header.frame_rate,
+                        header.frame_rate, header.frame_count % (fap::kVrengMaxFrameCount + 1)),
+            "",
+            1,
+            "frame-count-over-65535"});
     std::unique_lock creating(output_creation);
     fap::OutputFile output(out_path);
     creating.unlock();
@@ -152,10 +180,30 @@ void refuse_output_among_inputs(const SynthJob& job) {
     }
 }
 
+// What the header must hold: an explicit --name within what every player reads (a derived
+// name is shortened instead), and for VREng a frame count it can store.
+void refuse_unplayable_header(const SynthJob& job) {
+    if (!job.stream_name.empty()) {
+        const std::string name = fap::compatible_name(job.stream_name);
+        const std::size_t limit = fap::max_name_length(job.fps);
+        if (name.size() > limit)
+            throw std::runtime_error(fmt::format(
+                "--name: expected at most {} bytes at {} fps, found {}: VREng reads the header "
+                "line into {} bytes",
+                limit, job.fps, name.size(), fap::kVrengHeaderBuffer));
+    }
+    if (job.live && job.target == fap::Player::vreng)
+        throw std::runtime_error(fmt::format(
+            "--live announces {} frames, and VREng stores the frame count in 16 bits (at most "
+            "{}): --target vreng needs the stream's own count",
+            fap::kMaxFrameCount, fap::kVrengMaxFrameCount));
+}
+
 } // namespace
 
 void synthesize(const SynthJob& job, const DiagnosticSink& warnings) {
     refuse_output_among_inputs(job);
+    refuse_unplayable_header(job);
     // Started before the input is read, so that a run that is quick as a whole never shows
     // a line; frames are counted as they are made.
     Progress progress(job.output == "-" ? "<stdout>" : job.output, std::nullopt,
@@ -190,7 +238,7 @@ void synthesize(const SynthJob& job, const DiagnosticSink& warnings) {
         progress.update(static_cast<std::uint64_t>(frames));
     };
     write_synthesis(source.stream(), settings, options, layer_warnings, job.output, name, job.live,
-                    rendered);
+                    job.target, rendered);
     progress.finish();
 }
 

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "fapgen/fap/diagnostic.hpp"
+#include "fapgen/fap/players.hpp"
 #include "fapgen/synth/layer.hpp"
 #include "fapgen/synth/model.hpp"
 #include "utterance_options.hpp"
@@ -27,6 +28,9 @@ struct SynthJob {
     bool strict = false;
     bool quiet = false; // no progress line
     bool live = false;  // --live: frames written as they are made, under an open frame count
+    // --target: the form that player reads (FAPs 1 and 2 in its layout, within its limits);
+    // empty: the form every player reads.
+    std::optional<fap::Player> target;
 };
 
 // Reads the job's input one PW at a time, renders its face as it comes and writes the stream

@@ -152,8 +152,30 @@ void StreamDifference::keep_only(const std::bitset<kFapCount + 1>& kept) {
 }
 
 bool StreamDifference::values_differ() const {
-    return std::any_of(faps.begin(), faps.end(),
-                       [](const FapDifference& d) { return d.beyond > 0; });
+    return scaled_beyond() > 0 || std::any_of(faps.begin(), faps.end(),
+                                              [](const FapDifference& d) { return d.beyond > 0; });
+}
+
+std::int64_t StreamDifference::scaled_beyond() const {
+    std::int64_t n = 0;
+    for (const FapDifference& d : faps)
+        n += d.scaled_beyond;
+    return n;
+}
+
+std::int64_t StreamDifference::scaled_first_beyond() const {
+    std::int64_t first = -1;
+    for (const FapDifference& d : faps)
+        if (d.scaled_first_beyond >= 0 && (first < 0 || d.scaled_first_beyond < first))
+            first = d.scaled_first_beyond;
+    return first;
+}
+
+double StreamDifference::scaled_max() const {
+    double m = 0;
+    for (const FapDifference& d : faps)
+        m = std::max(m, d.scaled_max);
+    return m;
 }
 
 bool StreamDifference::masks_differ() const {
@@ -170,7 +192,7 @@ std::vector<HeaderDifference> StreamDifference::header_differences() const {
     auto add = [&](HeaderField field, std::string x, std::string y, bool counts) {
         if (x != y) out.push_back({field, std::move(x), std::move(y), counts});
     };
-    add(HeaderField::version, a.version, b.version, false);
+    add(HeaderField::version, a.version, b.version, scaled_beyond() > 0);
     add(HeaderField::name, a.name, b.name, false);
     add(HeaderField::frame_rate, fmt::format("{}", a.frame_rate), fmt::format("{}", b.frame_rate),
         true);
@@ -195,10 +217,23 @@ double field_difference(const Frame& a, const Frame& b, int fap) {
     return std::abs(a.value(fap) - b.value(fap));
 }
 
-StreamComparer::StreamComparer(const Header& a, const Header& b, const Tolerances& tolerances) {
+StreamComparer::StreamComparer(const Header& a, const Header& b, const Tolerances& tolerances,
+                               std::optional<Player> shown_by) {
     result_.a = a;
     result_.b = b;
     result_.tolerances = tolerances;
+    result_.shown_by = shown_by;
+    if (shown_by) {
+        scale_a_ = shown_scale(a, *shown_by);
+        scale_b_ = shown_scale(b, *shown_by);
+        return;
+    }
+    for (const PlayerInfo& p : player_table()) {
+        const double sa = shown_scale(a, p.player), sb = shown_scale(b, p.player);
+        if (sa == sb) continue;
+        result_.scaled_by.insert(p.player);
+        scaled_views_.emplace_back(sa, sb);
+    }
 }
 
 std::int64_t StreamComparer::positions() const {
@@ -228,7 +263,19 @@ void StreamComparer::compare(std::int64_t position, const Frame& a, const Frame&
             continue;
         }
         if (!on_a) continue;
-        const double diff = field_difference(a, b, fap);
+        const bool low_level = fap > kExpressionFap;
+        for (auto [sa, sb] : scaled_views_) {
+            if (!low_level) break;
+            const double seen = std::abs(a.value(fap) * sa - b.value(fap) * sb);
+            d.scaled_max = std::max(d.scaled_max, seen);
+            if (seen > result_.tolerances.of(fap)) {
+                ++d.scaled_beyond;
+                if (d.scaled_first_beyond < 0) d.scaled_first_beyond = position;
+            }
+        }
+        const double diff = low_level && (scale_a_ != 1 || scale_b_ != 1)
+                                ? std::abs(a.value(fap) * scale_a_ - b.value(fap) * scale_b_)
+                                : field_difference(a, b, fap);
         d.max = std::max(d.max, diff);
         d.sum_squares += diff * diff;
         ++d.compared;
@@ -240,9 +287,9 @@ void StreamComparer::compare(std::int64_t position, const Frame& a, const Frame&
 }
 
 StreamDifference compare_streams(Reader& a, Reader& b, const Tolerances& tolerances,
-                                 bool read_ahead) {
+                                 bool read_ahead, std::optional<Player> shown_by) {
     const Header &ha = a.header(), &hb = b.header();
-    StreamComparer comparer(ha, hb, tolerances);
+    StreamComparer comparer(ha, hb, tolerances, shown_by);
     std::optional<ReadAhead> ahead;
     if (read_ahead) ahead.emplace(b);
     FrameCursor ca(a), cb(b, ahead ? &*ahead : nullptr);

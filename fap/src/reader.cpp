@@ -2,6 +2,7 @@
 
 #include "fapgen/fap/utf8.hpp"
 
+#include <algorithm>
 #include <array>
 #include <charconv>
 #include <cmath>
@@ -58,7 +59,8 @@ constexpr std::array<DeviationInfo, kDeviationCount> kDeviations{{
     {Deviation::version_2_0,
      "version-2.0",
      {P::greta, P::vreng},
-     "version 2.0: Greta warns, and VREng divides every value of a version 2.0 file by 20"},
+     "version 2.0: the players disagree on its values: VREng divides every value by 20, while "
+     "Xface, Greta, Greta Java and visage show them as written (and Greta warns)"},
     {Deviation::version_other,
      "version-other",
      {P::greta, P::vreng},
@@ -80,7 +82,8 @@ constexpr std::array<DeviationInfo, kDeviationCount> kDeviations{{
      "high-level-one-token",
      {P::xface, P::greta, P::visage},
      "FAP 1 or 2 written as one token: Xface, Greta and visage expect 4 and 6 fields and "
-     "misread every later value"},
+     "misread every later value, and Greta loops forever at the end of the file",
+     {P::greta}},
     {Deviation::high_level_with_low_level,
      "high-level-with-low-level",
      {P::xface},
@@ -106,6 +109,30 @@ constexpr std::array<DeviationInfo, kDeviationCount> kDeviations{{
      "a header announcing the most frames the format allows (\"until the stream ends\", as "
      "fapgen synth --live writes it) and fewer frames: Greta and VREng need the exact frame "
      "count, and Xface sizes its buffers from it"},
+    {Deviation::long_header,
+     "long-header",
+     {P::vreng},
+     "a header line of more than 78 bytes: VREng reads the header into 80 bytes, its newline "
+     "and the end of the string included, and misreads the rest of the line and the file",
+     {P::vreng}},
+    {Deviation::long_name,
+     "long-name",
+     {P::xface},
+     "a stream name of more than 254 bytes: Xface reads the name into 255 bytes and writes "
+     "past them",
+     {P::xface}},
+    {Deviation::high_level_past_greta_limit,
+     "high-level-past-frame-8000",
+     {P::greta},
+     "FAP 1 or 2 after the 8000th frame: Greta holds them in arrays of 8000 frames and crashes "
+     "here",
+     {P::greta}},
+    {Deviation::frame_count_past_16_bits,
+     "frame-count-over-65535",
+     {P::vreng},
+     "a frame count above 65535: VREng stores it in 16 bits and plays only the count modulo "
+     "65536",
+     {P::vreng}},
 }};
 
 constexpr bool deviation_table_in_order() {
@@ -114,6 +141,14 @@ constexpr bool deviation_table_in_order() {
     return true;
 }
 static_assert(deviation_table_in_order(), "deviation rows must follow the enum's order");
+
+constexpr bool fatal_only_to_tripped_players() {
+    for (const DeviationInfo& d : kDeviations)
+        for (Player p : {P::xface, P::greta, P::greta_java, P::vreng, P::visage})
+            if (d.fatal.contains(p) && !d.players.contains(p)) return false;
+    return true;
+}
+static_assert(fatal_only_to_tripped_players(), "a deviation is fatal only to players it trips");
 
 struct Token {
     std::string_view text;
@@ -198,6 +233,16 @@ const DeviationInfo& deviation_info(Deviation deviation) {
     return kDeviations[static_cast<std::size_t>(deviation)];
 }
 
+bool is_version_2_0(std::string_view version) {
+    const std::optional<double> number = parse_number(version);
+    return number && std::abs(*number - 2.0) < 1e-9;
+}
+
+double shown_scale(const Header& header, Player player) {
+    return player == Player::vreng && is_version_2_0(header.version) ? 1.0 / kVrengVersion20Divisor
+                                                                     : 1.0;
+}
+
 struct Reader::Impl {
     std::istream& in;
     std::string file;
@@ -214,6 +259,7 @@ struct Reader::Impl {
     std::size_t line_number = 0; // of `line`
     bool at_eof = false;
     bool ended_without_newline = false;
+    bool line_had_cr = false; // `line` ended with a carriage return, now removed
     std::size_t header_line = 0;
     std::size_t skip = 0; // bytes at the start of `line` that are not content (a byte-order mark)
     bool byte_order_mark = false; // the file starts with one
@@ -286,7 +332,8 @@ struct Reader::Impl {
             }
         }
         ++line_number;
-        if (!line.empty() && line.back() == '\r') {
+        line_had_cr = !line.empty() && line.back() == '\r';
+        if (line_had_cr) {
             line.pop_back();
             deviate(Deviation::crlf, line.size() + 1);
         }
@@ -428,7 +475,7 @@ struct Reader::Impl {
                  fmt::format("expected a version number such as 2.1, found {}",
                              quoted(version.text)));
         header.version = std::string(version.text);
-        if (std::abs(*version_number - 2.0) < 1e-9)
+        if (is_version_2_0(version.text))
             deviate(Deviation::version_2_0, version.column, version.text.size());
         else if (std::abs(*version_number - 2.1) >= 1e-9)
             deviate(Deviation::version_other, version.column, version.text.size(),
@@ -456,6 +503,10 @@ struct Reader::Impl {
                  fmt::format("expected a frame count from 0 to {}, found {}", kMaxFrameCount,
                              count.text));
         header.frame_count = *frames;
+        if (*frames > kVrengMaxFrameCount)
+            deviate(
+                Deviation::frame_count_past_16_bits, count.column, count.text.size(),
+                fmt::format("VREng reads {} as {}", *frames, *frames % (kVrengMaxFrameCount + 1)));
 
         const Token& first_name = t[1];
         const Token& last_name = t[t.size() - 3];
@@ -464,6 +515,15 @@ struct Reader::Impl {
         if (t.size() > 4)
             deviate(Deviation::name_with_spaces, first_name.column,
                     name_end - (first_name.column - 1));
+        if (header.name.size() > kMaxNameLength)
+            deviate(Deviation::long_name, first_name.column, header.name.size(),
+                    fmt::format("{} bytes", header.name.size()));
+        // VREng reads bytes: a byte-order mark and a carriage return count.
+        const std::size_t length = line.size() + (line_had_cr ? 1 : 0);
+        if (length > kMaxHeaderLength)
+            deviate(Deviation::long_header, kMaxHeaderLength + 1,
+                    std::max<std::size_t>(line.size(), kMaxHeaderLength + 1) - kMaxHeaderLength,
+                    fmt::format("{} bytes", length));
     }
 
     // The usual mask line, 68 tokens of 0 or 1 each followed by one space but the last, read
@@ -640,6 +700,10 @@ struct Reader::Impl {
         } else if (frame.mask.test(kVisemeFap) || frame.mask.test(kExpressionFap)) {
             deviate(Deviation::high_level_fap, number.column);
         }
+        if ((frame.mask.test(kVisemeFap) || frame.mask.test(kExpressionFap)) &&
+            index >= kGretaHighLevelFrames)
+            deviate(Deviation::high_level_past_greta_limit, number.column, number.text.size(),
+                    fmt::format("frame {} of the file", *n));
         if ((frame.mask.test(kVisemeFap) || frame.mask.test(kExpressionFap)) &&
             frame.mask.count() > static_cast<std::size_t>(frame.mask.test(kVisemeFap)) +
                                      static_cast<std::size_t>(frame.mask.test(kExpressionFap)))

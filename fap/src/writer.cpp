@@ -1,5 +1,9 @@
 #include "fapgen/fap/writer.hpp"
 
+#include "fapgen/fap/reader.hpp"
+#include "fapgen/fap/utf8.hpp"
+
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstring>
@@ -26,6 +30,30 @@ std::string format_frame_rate(double fps) {
     return fmt::format("{}", fps);
 }
 
+} // namespace
+
+std::size_t max_name_length(double frame_rate) {
+    // "2.1 NAME FPS COUNT": the version, three spaces, the rate and the longest count.
+    const std::size_t rest = std::string_view("2.1").size() + 3 +
+                             format_frame_rate(frame_rate).size() +
+                             fmt::formatted_size("{}", kMaxFrameCount);
+    return std::min(kMaxHeaderLength - rest, kMaxNameLength);
+}
+
+std::string compatible_name(std::string_view name, double frame_rate) {
+    const std::string whole = compatible_name(name);
+    const std::size_t limit = max_name_length(frame_rate);
+    if (whole.size() <= limit) return whole;
+    std::string out;
+    for (std::string_view piece : utf8::split(whole)) {
+        if (out.size() + piece.size() > limit) break;
+        out += piece;
+    }
+    return out;
+}
+
+namespace {
+
 // Writes " " and v in decimal at p, as std::to_chars writes it, and returns the end; values
 // under 10000 (nearly all FAP values in MNS, MW and AU) without the general routine.
 inline char* put_token(char* p, std::int64_t v) {
@@ -51,6 +79,7 @@ struct Writer::Impl {
     Header header;
     WriteOptions options;
     WriteReport report;
+    double divisor = 1.0; // of every low-level value (VREng's reading of version 2.0)
     std::int64_t next_index = 0;
     Mask last_mask; // the mask line of the last frame, kept: masks rarely change
     std::string mask_line;
@@ -75,8 +104,14 @@ struct Writer::Impl {
                                                     kMaxFrameRate));
         std::string name = compatible_name(header.name);
         report.name_changed = name != header.name;
+        std::string fitted = compatible_name(name, header.frame_rate);
+        report.name_shortened = fitted != name;
         report.version_changed = header.version != "2.1";
-        header.name = std::move(name);
+        if (is_version_2_0(header.version) && options.version_2_0 == Version20Reading::vreng) {
+            divisor = kVrengVersion20Divisor;
+            report.values_divided = true;
+        }
+        header.name = std::move(fitted);
         header.version = "2.1";
         out << header_line(header);
         set_mask_line(Mask{});
@@ -123,6 +158,11 @@ struct Writer::Impl {
             mask.set(kVisemeFap, false);
             mask.set(kExpressionFap, false);
             ++report.high_level_dropped;
+        } else if (high_level && options.target == Player::greta &&
+                   next_index >= kGretaHighLevelFrames) {
+            mask.set(kVisemeFap, false);
+            mask.set(kExpressionFap, false);
+            ++report.high_level_past_limit;
         } else if (high_level && one_token_high_level()) {
             ++report.high_level_narrowed;
         }
@@ -151,7 +191,7 @@ struct Writer::Impl {
         // Most values come already whole and in range: written as they are.
         char* p = end;
         for (int fap : low_level) {
-            const double v = source.value(fap);
+            const double v = divisor == 1.0 ? source.value(fap) : source.value(fap) / divisor;
             if (v >= -kMaxValue && v <= kMaxValue) {
                 const auto whole = static_cast<std::int64_t>(v);
                 if (static_cast<double>(whole) == v) {
@@ -239,7 +279,7 @@ void Writer::flush() {
 }
 
 std::string header_line(const Header& header) {
-    return fmt::format("{} {} {} {}\n", "2.1", compatible_name(header.name),
+    return fmt::format("{} {} {} {}\n", "2.1", compatible_name(header.name, header.frame_rate),
                        format_frame_rate(header.frame_rate), header.frame_count);
 }
 

@@ -122,6 +122,50 @@ TEST(CompareStreams, MaskDifferencesAreNotComparedAsZero) {
     EXPECT_FALSE(d.equal());
 }
 
+StreamDifference compare_as(const std::string& a, const std::string& b, Player player,
+                            const Tolerances& tolerances = {}) {
+    std::istringstream in_a(a), in_b(b);
+    Reader ra(in_a, "a.fap"), rb(in_b, "b.fap");
+    return compare_streams(ra, rb, tolerances, false, player);
+}
+
+TEST(CompareStreams, VersionTwoPointZeroCountsForVreng) {
+    // The same numbers under 2.0 and 2.1: VREng shows 100 and 200 of the 2.0 stream as 5 and 10.
+    const std::string old = pitch_stream({100, 200}, 25, "s", "2.0");
+    const std::string now = pitch_stream({100, 200});
+    StreamDifference d = compare_texts(old, now);
+    EXPECT_FALSE(d.equal());
+    EXPECT_EQ(d.scaled_by, PlayerSet{Player::vreng});
+    EXPECT_EQ(d.of(kPitch).beyond, 0); // as written, which every other player shows
+    EXPECT_EQ(d.scaled_beyond(), 2);
+    EXPECT_EQ(d.scaled_first_beyond(), 0);
+    EXPECT_EQ(d.scaled_max(), 190); // 200 / 20 against 200
+    ASSERT_FALSE(d.header_differences().empty());
+    EXPECT_EQ(d.header_differences()[0].field, HeaderField::version);
+    EXPECT_TRUE(d.header_differences()[0].counts);
+
+    // As one player shows them: equal for Xface, 95 and 190 apart for VREng.
+    EXPECT_TRUE(compare_as(old, now, Player::xface).equal());
+    StreamDifference vreng = compare_as(old, now, Player::vreng);
+    EXPECT_FALSE(vreng.equal());
+    EXPECT_EQ(vreng.of(kPitch).max, 190);
+    EXPECT_EQ(vreng.of(kPitch).beyond, 2);
+
+    // The values divided by 20 show the same on VREng, and differ everywhere else.
+    const std::string divided = pitch_stream({5, 10});
+    EXPECT_TRUE(compare_as(old, divided, Player::vreng).equal());
+    EXPECT_FALSE(compare_texts(old, divided).equal());
+    EXPECT_FALSE(compare_as(old, divided, Player::visage).equal());
+
+    // Two 2.0 streams are scaled alike, and zeros read the same on every player.
+    EXPECT_TRUE(compare_texts(old, old).equal());
+    EXPECT_TRUE(compare_texts(old, old).scaled_by.empty());
+    StreamDifference zeros =
+        compare_texts(pitch_stream({0, 0}, 25, "s", "2.0"), pitch_stream({0, 0}));
+    EXPECT_TRUE(zeros.equal());
+    EXPECT_FALSE(zeros.header_differences()[0].counts);
+}
+
 TEST(CompareStreams, AFrameTheFileSkipsIsEmpty) {
     // A numbers its frames 0 and 2 of 3: frame 1 animates nothing.
     const std::string a = "2.1 a 25 3\n" + test::mask_line({kPitch}) + "\n0 10\n" +
@@ -134,12 +178,13 @@ TEST(CompareStreams, AFrameTheFileSkipsIsEmpty) {
 
 TEST(CompareStreams, VersionAndNameDoNotCountFrameCountDoes) {
     StreamDifference d =
-        compare_texts(pitch_stream({5, 6}, 25, "one", "2.0"), pitch_stream({5, 6}, 25, "two"));
+        compare_texts(pitch_stream({5, 6}, 25, "one", "2.2"), pitch_stream({5, 6}, 25, "two"));
     EXPECT_TRUE(d.equal());
+    EXPECT_TRUE(d.scaled_by.empty()); // no player scales a 2.2 stream's values
     std::vector<HeaderDifference> h = d.header_differences();
     ASSERT_EQ(h.size(), 2u);
     EXPECT_EQ(h[0].field, HeaderField::version);
-    EXPECT_EQ(h[0].a, "2.0");
+    EXPECT_EQ(h[0].a, "2.2");
     EXPECT_EQ(h[0].b, "2.1");
     EXPECT_FALSE(h[0].counts);
     EXPECT_EQ(header_field_key(h[1].field), "name");

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <random>
 #include <set>
@@ -119,6 +120,79 @@ TEST(Reader, Versions) {
     const auto r = read_text(two_frames("2.0 test 25 2"));
     EXPECT_EQ(r.header.version, "2.0");         // kept as written
     EXPECT_EQ(r.frames.at(0).value(48), -5200); // values are not divided by 20
+}
+
+TEST(Reader, VersionTwoPointZeroIsScaledByVrengAlone) {
+    EXPECT_TRUE(is_version_2_0("2.0"));
+    EXPECT_TRUE(is_version_2_0("2"));
+    EXPECT_TRUE(is_version_2_0("2.00"));
+    EXPECT_FALSE(is_version_2_0("2.1"));
+    EXPECT_FALSE(is_version_2_0("20"));
+    Header h;
+    h.version = "2.0";
+    for (const PlayerInfo& p : player_table())
+        EXPECT_EQ(shown_scale(h, p.player), p.player == Player::vreng ? 0.05 : 1.0) << p.key;
+    h.version = "2.1";
+    EXPECT_EQ(shown_scale(h, Player::vreng), 1.0);
+}
+
+// The header line of `bytes` bytes before its line ending, a name of 'n's padding it.
+std::string header_of(std::size_t bytes) {
+    return "2.1 " + std::string(bytes - 9, 'n') + " 25 2";
+}
+
+TEST(Reader, HeaderLinesLongerThanVrengReads) {
+    EXPECT_EQ(header_of(78).size(), 78u);
+    EXPECT_EQ(codes(read_text(two_frames(header_of(78))).diagnostics), Codes{});
+    const auto r = read_text(two_frames(header_of(79)));
+    ASSERT_EQ(codes(r.diagnostics), Codes{"long-header"});
+    EXPECT_EQ(r.diagnostics[0].where.column, 79u);
+    EXPECT_NE(r.diagnostics[0].message.find("(79 bytes)"), std::string::npos);
+    // VREng reads bytes: a carriage return and a byte-order mark count.
+    std::string crlf = two_frames(header_of(78));
+    crlf.insert(78, "\r");
+    EXPECT_EQ(codes(read_text(crlf).diagnostics), (Codes{"crlf", "long-header"}));
+    EXPECT_EQ(
+        codes(read_text(std::string(utf8::kByteOrderMark) + two_frames(header_of(76))).diagnostics),
+        (Codes{"byte-order-mark", "long-header"}));
+}
+
+TEST(Reader, NamesLongerThanXfaceReads) {
+    const std::string name254(254, 'n');
+    EXPECT_EQ(codes(read_text(two_frames("2.1 " + name254 + " 25 2")).diagnostics),
+              Codes{"long-header"});
+    const auto r = read_text(two_frames("2.1 " + name254 + "n 25 2"));
+    EXPECT_EQ(codes(r.diagnostics), (Codes{"long-name", "long-header"}));
+    EXPECT_EQ(r.diagnostics[0].where.column, 5u);
+    EXPECT_EQ(r.diagnostics[0].span, 255u);
+}
+
+TEST(Reader, FrameCountsVrengCannotStore) {
+    // A header announcing the frames the file skips: only the count is at stake.
+    auto count_codes = [](std::int64_t count) {
+        const std::string text =
+            fmt::format("2.1 c 25 {}\n{}\n0 1\n{}\n{} 2\n", count, M48, M48, count - 1);
+        return read_text(text).diagnostics;
+    };
+    EXPECT_EQ(codes(count_codes(65535)), Codes{"skipped-frames"});
+    const auto over = count_codes(65537);
+    ASSERT_EQ(codes(over), (Codes{"frame-count-over-65535", "skipped-frames"}));
+    EXPECT_EQ(over[0].where.column, 10u);
+    EXPECT_NE(over[0].message.find("VREng reads 65537 as 1"), std::string::npos);
+}
+
+TEST(Reader, FapsOneAndTwoPastGretasArrays) {
+    const std::string m1 = mask_line({1});
+    std::string text = fmt::format("2.1 v 25 {}\n", kGretaHighLevelFrames + 1);
+    for (std::int64_t i = 0; i <= kGretaHighLevelFrames; ++i)
+        text += fmt::format("{}\n{} 4 10 63 0\n", m1, i);
+    const auto r = read_text(text);
+    ASSERT_EQ(codes(r.diagnostics), (Codes{"high-level-fap", "high-level-past-frame-8000"}));
+    EXPECT_EQ(r.diagnostics[1].where.line, static_cast<std::size_t>(2 * kGretaHighLevelFrames + 3));
+    // Frame 8000 without FAP 1 is fine.
+    text = fmt::format("2.1 v 25 {}\n{}\n0 4 10 63 0\n{}\n{} 100\n", kGretaHighLevelFrames + 1, m1,
+                       M48, kGretaHighLevelFrames);
+    EXPECT_EQ(codes(read_text(text).diagnostics), (Codes{"high-level-fap", "skipped-frames"}));
 }
 
 TEST(Reader, FramesNumberedFromOne) {

@@ -1,6 +1,7 @@
 // The writer: the exact bytes of the most compatible form, and what it changes to reach it.
 #include "support.hpp"
 
+#include <algorithm>
 #include <gtest/gtest.h>
 #include <sstream>
 
@@ -161,6 +162,69 @@ TEST(Writer, SanitisesTheNameAndVersion) {
     write_text(header(0, "plain"), {}, {}, &report);
     EXPECT_FALSE(report.name_changed);
     EXPECT_FALSE(report.version_changed);
+}
+
+TEST(Writer, VersionTwoPointZeroKeepsTheReadingAskedFor) {
+    Header h = header(1);
+    h.version = "2.0";
+    Frame f = head_frame(0, 54, -7716);
+    WriteReport report;
+    // As written: the numbers Xface, Greta, Greta Java and visage show.
+    EXPECT_EQ(write_text(h, {f}, {}, &report),
+              "2.1 test 25 1\n" + mask_line({3, 48}) + "\n0 54 -7716\n");
+    EXPECT_FALSE(report.values_divided);
+    // VREng's reading: 54 / 20 = 2.7 and -7716 / 20 = -385.8, rounded.
+    WriteOptions vreng;
+    vreng.version_2_0 = Version20Reading::vreng;
+    EXPECT_EQ(write_text(h, {f}, vreng, &report),
+              "2.1 test 25 1\n" + mask_line({3, 48}) + "\n0 3 -386\n");
+    EXPECT_TRUE(report.values_divided);
+    // A 2.1 stream's values are never divided.
+    EXPECT_EQ(write_text(header(1), {f}, vreng, &report),
+              "2.1 test 25 1\n" + mask_line({3, 48}) + "\n0 54 -7716\n");
+    EXPECT_FALSE(report.values_divided);
+}
+
+TEST(Writer, HeaderFitsWhatEveryPlayerReads) {
+    // "2.1 " + name + " 25 " + up to 10 digits within 78 bytes: 60 bytes of name at 25 fps.
+    EXPECT_EQ(max_name_length(25), 60u);
+    EXPECT_EQ(max_name_length(29.97), 57u);
+    const std::string long_name(73, 'n');
+    WriteReport report;
+    const std::string text = write_text(header(0, long_name), {}, {}, &report);
+    EXPECT_EQ(text, "2.1 " + std::string(60, 'n') + " 25 0\n");
+    EXPECT_TRUE(report.name_shortened);
+    Header live = header(kMaxFrameCount, long_name);
+    EXPECT_EQ(header_line(live).size(), kMaxHeaderLength + 1); // the newline
+    // Cut between characters: 21 three-byte characters take 63 bytes, 20 fit.
+    std::string wide;
+    for (int i = 0; i < 21; ++i)
+        wide += "\u9ede";
+    EXPECT_EQ(compatible_name(wide, 25), wide.substr(0, 60));
+    EXPECT_EQ(compatible_name(wide + "x", 1000), wide.substr(0, 57)); // 58 bytes: 19 characters
+    write_text(header(0, "plain"), {}, {}, &report);
+    EXPECT_FALSE(report.name_shortened);
+}
+
+TEST(Writer, GretaTargetKeepsFapsOneAndTwoWithinItsArrays) {
+    const std::int64_t n = kGretaHighLevelFrames + 2;
+    std::vector<Frame> frames;
+    for (std::int64_t i = 0; i < n; ++i)
+        frames.push_back(high_level_frame(i));
+    WriteReport report;
+    const std::string text = write_text(header(n), frames, {Player::greta}, &report);
+    EXPECT_EQ(report.high_level_past_limit, 2);
+    const auto r = read_text(text);
+    ASSERT_EQ(r.frames.size(), static_cast<std::size_t>(n));
+    EXPECT_TRUE(r.frames[kGretaHighLevelFrames - 1].mask.test(kVisemeFap));
+    EXPECT_FALSE(r.frames[kGretaHighLevelFrames].mask.test(kVisemeFap));
+    EXPECT_FALSE(r.frames[kGretaHighLevelFrames].mask.test(kExpressionFap));
+    EXPECT_EQ(r.frames[kGretaHighLevelFrames].value(kHeadPitchFap), -5200); // kept
+    const std::vector<std::string> seen = test::codes(r.diagnostics);
+    EXPECT_EQ(std::count(seen.begin(), seen.end(), "high-level-past-frame-8000"), 0);
+    // Other targets keep them.
+    write_text(header(n), frames, {Player::xface}, &report);
+    EXPECT_EQ(report.high_level_past_limit, 0);
 }
 
 TEST(Writer, HeaderReportsWhatIsWritten) {

@@ -14,6 +14,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 namespace fapgen::fap {
@@ -40,6 +41,10 @@ struct FapDifference {
     std::int64_t mask_only_a = 0;
     std::int64_t mask_only_b = 0;
     std::int64_t first_mask = -1; // position of the first mask difference, -1 if none
+    // The same for the values as the players of StreamDifference::scaled_by show them.
+    double scaled_max = 0;
+    std::int64_t scaled_beyond = 0;
+    std::int64_t scaled_first_beyond = -1;
 
     double rms() const;
     bool mask_differs() const { return mask_only_a + mask_only_b > 0; }
@@ -47,8 +52,9 @@ struct FapDifference {
 
 enum class HeaderField { version, name, frame_rate, frame_count };
 
-// A header field that differs, as text ("25", "2.1"). Version and name do not count: streams
-// that differ only there are equal.
+// A header field that differs, as text ("25", "2.1"). The name does not count: streams that
+// differ only there are equal. Nor does the version, unless a player scales the values of one
+// stream and not the other's (VREng, version 2.0) and they differ as it shows them.
 struct HeaderDifference {
     HeaderField field;
     std::string a, b;
@@ -61,13 +67,24 @@ std::string_view header_field_key(HeaderField field);
 struct StreamDifference {
     Header a, b;
     Tolerances tolerances;
+    // The player whose view of the values was compared (VREng divides those of a version 2.0
+    // stream by 20); none: the values as written, which every other player shows.
+    std::optional<Player> shown_by;
     std::int64_t frames_compared = 0;
     std::array<FapDifference, kFapCount + 1> faps{}; // index 1..68
+    // Without shown_by: the players that scale the low-level values of one stream and not the
+    // other's (shown_scale); FapDifference::scaled_* say how the values differ as they show them.
+    PlayerSet scaled_by;
 
     const FapDifference& of(int fap) const { return faps[static_cast<std::size_t>(fap)]; }
     bool rate_differs() const { return a.frame_rate != b.frame_rate; }
     bool count_differs() const { return a.frame_count != b.frame_count; }
-    bool values_differ() const; // some FAP beyond its tolerance
+    bool values_differ() const; // some FAP beyond its tolerance, as written or as shown
+    // Over every FAP: values beyond tolerance as the players of scaled_by show them, the first
+    // position of one (-1 if none), and the largest difference there.
+    std::int64_t scaled_beyond() const;
+    std::int64_t scaled_first_beyond() const;
+    double scaled_max() const;
     bool masks_differ() const;
     // Same frame rate and count, every value within tolerance, the same masks.
     bool equal() const;
@@ -86,7 +103,9 @@ double field_difference(const Frame& a, const Frame& b, int fap);
 // Positions are the frames of A; with equal frame rates, also the frames of B past A's end.
 class StreamComparer {
 public:
-    StreamComparer(const Header& a, const Header& b, const Tolerances& tolerances);
+    // With `shown_by`, values are compared as that player shows them (shown_scale).
+    StreamComparer(const Header& a, const Header& b, const Tolerances& tolerances,
+                   std::optional<Player> shown_by = std::nullopt);
 
     // Positions to compare, 0 to positions() - 1.
     std::int64_t positions() const;
@@ -102,6 +121,9 @@ public:
 
 private:
     StreamDifference result_;
+    double scale_a_ = 1, scale_b_ = 1; // of the compared view
+    // The other views to check: each player's scales of A and B, where they differ.
+    std::vector<std::pair<double, double>> scaled_views_;
 };
 
 // Compares two streams from their readers, pulling one frame at a time from each. Reads both to
@@ -110,6 +132,7 @@ private:
 // the same error: only for inputs that cannot block for good (regular files), and B's reader
 // must not share unsynchronised state with A's (its sink, its stream).
 StreamDifference compare_streams(Reader& a, Reader& b, const Tolerances& tolerances,
-                                 bool read_ahead = false);
+                                 bool read_ahead = false,
+                                 std::optional<Player> shown_by = std::nullopt);
 
 } // namespace fapgen::fap

@@ -2,6 +2,7 @@
 // and the player names in warnings.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <span>
@@ -21,6 +22,22 @@ struct PlayerInfo {
 std::span<const PlayerInfo> player_table();
 const PlayerInfo& player_info(Player player);
 std::optional<Player> find_player(std::string_view key);
+
+// What the players' readers hold (docs/fap-format.md, "Player limits").
+//
+// VREng reads the header line into 80 bytes, its newline and the end of the string included:
+// the line may carry 78 bytes before its newline.
+inline constexpr std::size_t kVrengHeaderBuffer = 80;
+inline constexpr std::size_t kMaxHeaderLength = kVrengHeaderBuffer - 2;
+// Xface reads the stream name into 255 bytes, the end of the string included.
+inline constexpr std::size_t kXfaceNameBuffer = 255;
+inline constexpr std::size_t kMaxNameLength = kXfaceNameBuffer - 1;
+// Greta holds FAP 1 and FAP 2 in fixed arrays of 8000 frames: it crashes on frame 8001's.
+inline constexpr std::int64_t kGretaHighLevelFrames = 8000;
+// VREng stores the frame count in 16 bits: a larger count wraps modulo 65536.
+inline constexpr std::int64_t kVrengMaxFrameCount = 65535;
+// VREng divides every value of a version 2.0 file by 20; the other players show them as written.
+inline constexpr double kVrengVersion20Divisor = 20.0;
 
 // The players a deviation would trip up.
 class PlayerSet {

@@ -16,7 +16,8 @@
 namespace fapgen::fap {
 
 // Every way a readable file departs from the most compatible form. Each is reported as a
-// warning naming the players that would fail on it.
+// warning naming the players that would fail on it; an error for the players it is fatal to
+// (a crash, a hang, a misread header) when they are targeted.
 enum class Deviation : std::uint8_t {
     byte_order_mark,
     comment_before_header,
@@ -37,18 +38,29 @@ enum class Deviation : std::uint8_t {
     skipped_frames,
     no_final_newline,
     open_frame_count,
+    long_header,
+    long_name,
+    high_level_past_greta_limit,
+    frame_count_past_16_bits,
 };
-inline constexpr std::size_t kDeviationCount = 19;
+inline constexpr std::size_t kDeviationCount = 23;
 
 struct DeviationInfo {
     Deviation deviation;
     std::string_view key;         // stable id in reports, e.g. "mask-69-tokens"
     PlayerSet players;            // who would fail or misread; empty: cosmetic only
     std::string_view consequence; // what those players do, completes the warning sentence
+    PlayerSet fatal = {};         // of `players`, those that cannot play the file at all
 };
 
 std::span<const DeviationInfo, kDeviationCount> deviation_table();
 const DeviationInfo& deviation_info(Deviation deviation);
+
+// Whether a header's version is 2.0 as the players read it ("2.0", "2", "2.00").
+bool is_version_2_0(std::string_view version);
+// What `player` multiplies the low-level values (FAPs 3-68) of a stream with this header by
+// before it shows them: 1/20 for VREng and a version 2.0 stream, 1 otherwise.
+double shown_scale(const Header& header, Player player);
 
 // What the reader saw of each deviation: how often, and where first.
 struct DeviationSeen {

@@ -12,6 +12,11 @@
 
 namespace fapgen::fap {
 
+// Which reading of a version 2.0 stream's low-level values a 2.1 stream keeps: the numbers as
+// written (what Xface, Greta, Greta Java and visage show), or divided by 20 and rounded (what
+// VREng shows). No 2.1 stream shows both; `fapgen convert` asks which.
+enum class Version20Reading : std::uint8_t { as_written, vreng };
+
 struct WriteOptions {
     // Without a target, the writer emits the form every known player reads: FAPs 1 and 2 are
     // masked off, since no layout of them satisfies every player. Targeting one player keeps
@@ -22,6 +27,8 @@ struct WriteOptions {
     // read, without targeting one player: for streams whose lips or expressions are meant to be
     // high-level (`fapgen synth --lips viseme`).
     bool keep_high_level = false;
+    // For a header of version 2.0: what its values mean in the 2.1 stream written.
+    Version20Reading version_2_0 = Version20Reading::as_written;
 };
 
 // What a write had to change to reach the requested form.
@@ -30,8 +37,13 @@ struct WriteReport {
     std::int64_t values_rounded = 0;      // non-integer values rounded to the nearest integer
     std::int64_t high_level_dropped = 0;  // frames whose FAP 1 or 2 was masked off
     std::int64_t high_level_narrowed = 0; // frames whose FAP 1 or 2 lost fields (one-token form)
-    bool name_changed = false;            // spaces in the name replaced by '_'
-    bool version_changed = false;         // version rewritten to 2.1
+    // Targeting Greta: frames from the 8001st on whose FAP 1 or 2 was masked off, since Greta
+    // holds them for 8000 frames only.
+    std::int64_t high_level_past_limit = 0;
+    bool name_changed = false;    // spaces in the name replaced by '_'
+    bool name_shortened = false;  // the name cut to fit the header line every player reads
+    bool version_changed = false; // version rewritten to 2.1
+    bool values_divided = false;  // a version 2.0 stream's values divided by 20 (VREng's reading)
 };
 
 // Streams frames to `out`. Frames must come in increasing index order; gaps are filled with
@@ -60,10 +72,16 @@ private:
     std::unique_ptr<Impl> impl_;
 };
 
-// The header line the writer writes for `header` ("2.1 NAME FPS FRAMES\n").
+// The header line the writer writes for `header` ("2.1 NAME FPS FRAMES\n"), at most
+// kMaxHeaderLength bytes before its newline whatever the frame count.
 std::string header_line(const Header& header);
 
 // The name as the most compatible form needs it: one token, never empty.
 std::string compatible_name(std::string_view name);
+// The most bytes a name may take in the header of a stream at `frame_rate`, so that the line
+// stays within kMaxHeaderLength bytes for any frame count up to kMaxFrameCount.
+std::size_t max_name_length(double frame_rate);
+// compatible_name(name), shortened on a UTF-8 boundary to max_name_length(frame_rate) bytes.
+std::string compatible_name(std::string_view name, double frame_rate);
 
 } // namespace fapgen::fap
