@@ -1,16 +1,27 @@
 # Conformance suite: hand-written streams with their expected outcome, one CTest per case.
 #   fap/valid/NAME.fap    + NAME.expect: "valid", then one "SEVERITY CODE LINE:COL" per diagnostic
 #   fap/invalid/NAME.fap  + NAME.expect: "error CODE LINE:COL"
+# An expectation may start with "target PLAYER": the case is validated with --target PLAYER,
+# where what that player cannot play at all is an error. A case of thousands of frames is kept
+# as its recipe, NAME.gen (generate_fap_case.cpp), and written at test time.
 # Every valid case is also converted, and the result must validate strictly for every player
-# and diff equal to the original.
-file(GLOB fap_cases CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fap/valid/*.fap
-                                      ${CMAKE_CURRENT_SOURCE_DIR}/fap/invalid/*.fap)
+# (but for what no conversion can change, such as a frame count VREng cannot store) and diff
+# equal to the original.
+add_executable(generate_fap_case generate_fap_case.cpp)
+fapgen_target_defaults(generate_fap_case)
+file(GLOB fap_cases CONFIGURE_DEPENDS
+     ${CMAKE_CURRENT_SOURCE_DIR}/fap/valid/*.fap ${CMAKE_CURRENT_SOURCE_DIR}/fap/invalid/*.fap
+     ${CMAKE_CURRENT_SOURCE_DIR}/fap/valid/*.gen ${CMAKE_CURRENT_SOURCE_DIR}/fap/invalid/*.gen)
 foreach(case ${fap_cases})
   get_filename_component(name ${case} NAME_WE)
   get_filename_component(dir ${case} DIRECTORY)
   get_filename_component(kind ${dir} NAME)
+  set(generate "")
+  if(case MATCHES "\\.gen$")
+    set(generate -DGENERATOR=$<TARGET_FILE:generate_fap_case>)
+  endif()
   add_test(NAME conformance.fap.${kind}.${name}
-           COMMAND ${CMAKE_COMMAND} -DFAPGEN=$<TARGET_FILE:fapgen> -DCASE=${case}
+           COMMAND ${CMAKE_COMMAND} -DFAPGEN=$<TARGET_FILE:fapgen> -DCASE=${case} ${generate}
                    -DEXPECT=${dir}/${name}.expect -DWORK=${CMAKE_CURRENT_BINARY_DIR}/work/${kind}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/run_fap_case.cmake)
 endforeach()
@@ -28,6 +39,15 @@ if(EXISTS ${FAPGEN_CORPUS_DIR})
              COMMAND ${CMAKE_COMMAND} -DFAPGEN=$<TARGET_FILE:fapgen> -DCASE=${file}
                      -DWORK=${CMAKE_CURRENT_BINARY_DIR}/work/${player} -P
                      ${CMAKE_CURRENT_SOURCE_DIR}/run_fap_case.cmake)
+    # VREng's own version 2.0 files: the readings of their values (docs/fap-format.md,
+    # "Player limits").
+    file(STRINGS ${file} header LIMIT_COUNT 1)
+    if(header MATCHES "^2\\.0[ \t]")
+      add_test(NAME conformance.corpus.${player}-version-2.0.${name}
+               COMMAND ${CMAKE_COMMAND} -DFAPGEN=$<TARGET_FILE:fapgen> -DCASE=${file}
+                       -DWORK=${CMAKE_CURRENT_BINARY_DIR}/work/${player}-version-2.0 -P
+                       ${CMAKE_CURRENT_SOURCE_DIR}/check_version_2_0.cmake)
+    endif()
   endforeach()
 endif()
 

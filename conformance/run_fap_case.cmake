@@ -1,5 +1,5 @@
-# Runs one conformance case. Inputs: FAPGEN, CASE, WORK, and EXPECT (absent for corpus files,
-# which must simply be valid).
+# Runs one conformance case. Inputs: FAPGEN, CASE, WORK, EXPECT (absent for corpus files,
+# which must simply be valid), and GENERATOR when CASE is the recipe (NAME.gen) of a long case.
 cmake_minimum_required(VERSION 3.20)
 
 function(fail message)
@@ -8,6 +8,15 @@ endfunction()
 
 get_filename_component(case_name ${CASE} NAME_WE)
 file(MAKE_DIRECTORY ${WORK})
+if(DEFINED GENERATOR)
+  set(recipe ${CASE})
+  set(CASE ${WORK}/${case_name}.fap)
+  execute_process(COMMAND ${GENERATOR} ${recipe} ${CASE} RESULT_VARIABLE status
+                  ERROR_VARIABLE trouble)
+  if(NOT status EQUAL 0)
+    fail("cannot generate the case from ${recipe}: ${trouble}")
+  endif()
+endif()
 
 # Expected outcome.
 set(expect_valid TRUE)
@@ -22,6 +31,8 @@ if(DEFINED EXPECT)
     string(STRIP "${line}" line)
     if(line STREQUAL "" OR line MATCHES "^#")
       continue()
+    elseif(line MATCHES "^target ([a-z-]+)$")
+      set(target_option --target ${CMAKE_MATCH_1})
     elseif(line STREQUAL "valid")
       set(expect_valid TRUE)
     elseif(line MATCHES "^(error|warning|note) [a-z0-9.-]+ [0-9]+:[0-9]+$")
@@ -39,7 +50,7 @@ if(DEFINED EXPECT)
 endif()
 
 # What fapgen reports, machine-readably.
-execute_process(COMMAND ${FAPGEN} validate --format json ${CASE}
+execute_process(COMMAND ${FAPGEN} validate --format json ${target_option} ${CASE}
                 OUTPUT_VARIABLE json RESULT_VARIABLE status)
 string(JSON valid GET "${json}" files 0 valid)
 set(found "")
@@ -83,7 +94,8 @@ endif()
 
 if(NOT expect_valid)
   # The text form names the place as FILE:LINE:COL: error:, then the source line and a caret.
-  execute_process(COMMAND ${FAPGEN} validate ${CASE} ERROR_VARIABLE text RESULT_VARIABLE status)
+  execute_process(COMMAND ${FAPGEN} validate ${target_option} ${CASE} ERROR_VARIABLE text
+                  RESULT_VARIABLE status)
   list(GET expected 0 first)
   string(REGEX REPLACE "^error [^ ]+ " "" where "${first}")
   string(FIND "${text}" "${CASE}:${where}: error: " at)
@@ -93,74 +105,119 @@ if(NOT expect_valid)
   return()
 endif()
 
-# A valid stream converts to the most compatible form: clean for every player, with no
-# diagnostic at all.
-function(convert_and_check converted target)
-  set(target_option "")
-  if(target)
-    set(target_option --target ${target})
+# What the conversion must deal with: every deviation, whatever the case's target.
+set(seen "${found}")
+if(target_option)
+  execute_process(COMMAND ${FAPGEN} validate --format json ${CASE} OUTPUT_VARIABLE all_json)
+  string(JSON n LENGTH "${all_json}" files 0 diagnostics)
+  set(seen "")
+  if(n GREATER 0)
+    math(EXPR last "${n} - 1")
+    foreach(i RANGE ${last})
+      string(JSON code GET "${all_json}" files 0 diagnostics ${i} code)
+      list(APPEND seen ${code})
+    endforeach()
   endif()
-  execute_process(COMMAND ${FAPGEN} convert ${CASE} ${target_option} -o ${converted}
+endif()
+
+# A valid stream converts to the most compatible form: clean for every player, with no
+# diagnostic at all, but for what no conversion changes: a frame count VREng cannot store.
+set(kept "")
+if(seen MATCHES "frame-count-over-65535")
+  list(APPEND kept frame-count-over-65535)
+endif()
+# A version 2.0 stream is converted with each reading of its values; the conversion that keeps
+# them as written is compared as Xface shows the streams, the other as VREng does.
+set(reading "")
+string(JSON version GET "${json}" files 0 header version)
+if(version MATCHES "^2(\\.0*)?$")
+  set(reading --version-2.0 as-written)
+endif()
+
+function(convert_and_check converted)
+  execute_process(COMMAND ${FAPGEN} convert ${CASE} ${reading} ${ARGN} -o ${converted}
                   RESULT_VARIABLE status ERROR_VARIABLE convert_notes)
   if(NOT status EQUAL 0)
-    fail("fapgen convert ${target_option} exited ${status}: ${convert_notes}")
+    fail("fapgen convert ${reading} ${ARGN} exited ${status}: ${convert_notes}")
+  endif()
+endfunction()
+
+# Fails unless `fapgen validate --strict ARGN FILE` reports nothing but the codes in the list
+# variable named ALLOWED_VAR.
+function(expect_clean file what allowed_var)
+  execute_process(COMMAND ${FAPGEN} validate --strict --format json ${ARGN} ${file}
+                  OUTPUT_VARIABLE json RESULT_VARIABLE status)
+  string(JSON error_type TYPE "${json}" files 0 error)
+  if(NOT error_type STREQUAL "NULL")
+    fail("${what} does not parse: ${json}")
+  endif()
+  string(JSON n LENGTH "${json}" files 0 diagnostics)
+  set(others "")
+  set(any_allowed FALSE)
+  if(n GREATER 0)
+    math(EXPR last "${n} - 1")
+    foreach(i RANGE ${last})
+      string(JSON code GET "${json}" files 0 diagnostics ${i} code)
+      if(code IN_LIST ${allowed_var})
+        set(any_allowed TRUE)
+      else()
+        list(APPEND others ${code})
+      endif()
+    endforeach()
+  endif()
+  if(others OR (NOT any_allowed AND NOT status EQUAL 0))
+    fail("${what} is not clean (${ARGN}): ${json}")
   endif()
 endfunction()
 
 set(converted ${WORK}/${case_name}.converted.fap)
-convert_and_check(${converted} "")
-execute_process(COMMAND ${FAPGEN} validate --strict --target all ${converted}
-                RESULT_VARIABLE status ERROR_VARIABLE warnings)
-if(NOT status EQUAL 0 OR NOT warnings STREQUAL "")
-  fail("the converted stream is not clean for every player:\n${warnings}")
-endif()
-execute_process(COMMAND ${FAPGEN} validate --strict --format json ${converted}
-                OUTPUT_VARIABLE json RESULT_VARIABLE status)
-string(JSON n LENGTH "${json}" files 0 diagnostics)
-if(NOT status EQUAL 0 OR NOT n EQUAL 0)
-  fail("the converted stream is not in the most compatible form: ${json}")
-endif()
+convert_and_check(${converted})
+expect_clean(${converted} "the converted stream, for every player," kept --target all)
+expect_clean(${converted} "the converted stream, in the most compatible form," kept)
 
 # The animation is unchanged. The most compatible form masks FAPs 1 and 2 off, since no layout
-# of them suits every player; a stream that animates them is compared through the form Xface,
-# Greta and visage read, which keeps them, and which must be clean for those three.
-if(found MATCHES "high-level-")
-  set(converted ${WORK}/${case_name}.converted-xface.fap)
-  convert_and_check(${converted} xface)
-  foreach(player xface greta visage)
-    execute_process(COMMAND ${FAPGEN} validate --strict --target ${player} ${converted}
-                    RESULT_VARIABLE status ERROR_VARIABLE warnings)
+# of them suits every player; a stream that animates them is converted for each of Xface, Greta
+# and visage, which keep them, and each conversion must be clean for its player. It is compared
+# through the form Xface reads.
+if(seen MATCHES "high-level-")
+  foreach(player greta visage xface)
+    set(converted ${WORK}/${case_name}.converted-${player}.fap)
+    convert_and_check(${converted} --target ${player})
+    set(allowed_codes ${kept})
     # A frame with FAP 1 or 2 and low-level FAPs stays one on Xface, which skips the low-level
     # FAPs there: convert keeps the animation, so that warning is the one allowed.
-    if(player STREQUAL "xface" AND found MATCHES "high-level-with-low-level")
-      execute_process(COMMAND ${FAPGEN} validate --strict --target xface --format json
-                              ${converted} OUTPUT_VARIABLE json)
-      string(JSON n LENGTH "${json}" files 0 diagnostics)
-      set(others 0)
-      if(n GREATER 0)
-        math(EXPR last "${n} - 1")
-        foreach(i RANGE ${last})
-          string(JSON code GET "${json}" files 0 diagnostics ${i} code)
-          if(NOT code STREQUAL "high-level-with-low-level")
-            math(EXPR others "${others} + 1")
-          endif()
-        endforeach()
-      endif()
-      if(NOT others EQUAL 0)
-        fail("the stream converted for xface is not clean for xface:\n${warnings}")
-      endif()
-    elseif(NOT status EQUAL 0 OR NOT warnings STREQUAL "")
-      fail("the stream converted for xface is not clean for ${player}:\n${warnings}")
+    if(player STREQUAL "xface")
+      list(APPEND allowed_codes high-level-with-low-level)
     endif()
+    expect_clean(${converted} "the stream converted for ${player}" allowed_codes
+                 --target ${player})
   endforeach()
 endif()
 # Decimal values are rounded to integers on the way, so they may move by half a unit.
 set(tolerance 0)
-if(found MATCHES "decimal-value")
+if(seen MATCHES "decimal-value")
   set(tolerance 0.5)
 endif()
-execute_process(COMMAND ${FAPGEN} diff --tolerance ${tolerance} ${CASE} ${converted}
+set(shown "")
+if(reading)
+  set(shown --target xface)
+endif()
+execute_process(COMMAND ${FAPGEN} diff --tolerance ${tolerance} ${shown} ${CASE} ${converted}
                 OUTPUT_VARIABLE report RESULT_VARIABLE status)
 if(NOT status EQUAL 0)
   fail("the converted stream differs from the original:\n${report}")
+endif()
+# VREng's reading: the values divided by 20 and rounded, so they move by half a unit as VREng
+# shows them.
+if(reading)
+  set(converted ${WORK}/${case_name}.converted-vreng-reading.fap)
+  set(reading --version-2.0 vreng)
+  convert_and_check(${converted})
+  expect_clean(${converted} "the stream converted in VREng's reading" kept --target all)
+  execute_process(COMMAND ${FAPGEN} diff --tolerance 0.5 --target vreng ${CASE} ${converted}
+                  OUTPUT_VARIABLE report RESULT_VARIABLE status)
+  if(NOT status EQUAL 0)
+    fail("the stream converted in VREng's reading differs from the original as VREng shows "
+         "them:\n${report}")
+  endif()
 endif()
