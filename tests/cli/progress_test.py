@@ -149,7 +149,9 @@ def main():
             argv = [fapgen, "synth", "--pw", pw, "--timing", txt, "--timing-format", "audacity"]
             argv += ["-o", out, "--name", "long.fap"]
         else:
-            argv = [fapgen, "validate", make_stream(work, int(size))]
+            # Past 65535 frames VREng cannot count the stream, which validate warns about:
+            # only the progress line is at stake here.
+            argv = [fapgen, "validate", "--target", "xface", make_stream(work, int(size))]
         if case == "quiet":
             argv.append("--quiet")
         status, stdout, stderr, seconds = run(argv, terminal, env, work)
