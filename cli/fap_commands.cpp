@@ -172,8 +172,10 @@ int run_validate_command(const std::vector<std::string>& args) {
     std::string target_text, format_text;
     cl.options.add_options()("strict", "count warnings as failures")(
         "target", po::value(&target_text),
-        fmt::format("report only what these players would fail on: {}", target_choices()).c_str())(
-        "quiet,q", "print nothing but errors (and no progress line)")(
+        fmt::format("report only what these players would fail on, and what they cannot play "
+                    "at all as an error: {}",
+                    target_choices())
+            .c_str())("quiet,q", "print nothing but errors (and no progress line)")(
         "verbose,v", "also print notes: departures from the most compatible form that no "
                      "known player fails on")("file", po::value(&files)->multitoken(),
                                               "files to check ('-' is standard input)");
