@@ -45,6 +45,7 @@ struct ProgressOutput {
     std::function<std::size_t()> width; // columns, asked at each redraw
     std::function<void(std::string_view)> write;
     std::function<Clock::time_point()> now;
+    bool is_stderr = false; // the process's standard error: a signal erases the line there
 };
 
 // Standard error: enabled when it is a terminal and not `quiet`; coloured unless NO_COLOR is
