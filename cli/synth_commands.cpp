@@ -542,7 +542,7 @@ std::string expression_text(const WordExpression& m) {
 }
 
 void print_expression_text(const std::vector<TimedWord>& words, const ExpressionAnalysis& a) {
-    fmt::print("\nExpression per PW ({} frames with lid, brow or cheek FAPs, {} with FAP 2): "
+    fmt::print("\nExpression per PW ({} frames with cheek FAPs, {} with FAP 2): "
                "means over the PW's frames of the lip corners' lift (FAPs 12, 13, 59, 60, "
                "MNS), the upper lids' raise (minus FAPs 19, 20, IRISD) and the brows' lift "
                "(FAPs 31-36, ENS); FAP 2's strongest expression, its mean and largest "
@@ -711,7 +711,7 @@ int run_analyze_command(const std::vector<std::string>& args) {
         "moves the lids (FAPs 19-22) or brows (31-36), its blinks per minute, where "
         "each falls (pause, PW boundary, stressed syllable, other), whether it closes "
         "fully and the smallest gap, and the brow raises against stressed syllables. When it "
-        "moves the upper lids, brows or cheeks, or carries FAP 2, then per prosodic "
+        "moves the cheeks (the expression layer) or carries FAP 2, then per prosodic "
         "word the expression it shows."};
     UtteranceOptions uo;
     std::string stream_path, format_text;

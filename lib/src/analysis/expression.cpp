@@ -25,13 +25,14 @@ double mean_of(const fap::Frame& frame, const std::array<int, N>& faps, bool& an
 
 ExpressionFrame expression_frame(const fap::Frame& frame) {
     ExpressionFrame out;
-    bool lips = false, any = false;
+    bool lips = false, lids_brows = false, cheeks = false;
     out.corner_lift = mean_of(frame, std::array{12, 13, 59, 60}, lips);
-    out.lid_raise = -mean_of(frame, std::array{19, 20}, any);
-    out.brow_lift = mean_of(frame, std::array{31, 32, 33, 34, 35, 36}, any);
-    mean_of(frame, std::array{39, 40, 41, 42}, any);
-    // The lips move the corners too: only the FAPs beyond theirs tell of an expression.
-    out.low_level = any;
+    out.lid_raise = -mean_of(frame, std::array{19, 20}, lids_brows);
+    out.brow_lift = mean_of(frame, std::array{31, 32, 33, 34, 35, 36}, lids_brows);
+    mean_of(frame, std::array{39, 40, 41, 42}, cheeks);
+    // The lips move the corners too, and the blinks and brow raises the lids and brows: only
+    // the cheeks, which the expression alone moves, tell of an expression.
+    out.low_level = cheeks;
     if (frame.mask.test(fap::kExpressionFap)) out.expression = frame.expression;
     return out;
 }

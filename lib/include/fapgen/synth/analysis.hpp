@@ -245,8 +245,8 @@ FaceAnalysis analyze_face(const Utterance& utterance, const std::vector<LidsBrow
 // What one frame of a stream shows of the expression: the means of the smile's, the upper
 // lids' and the brows' FAPs (a FAP masked off counts as 0, the neutral), and FAP 2.
 struct ExpressionFrame {
-    // Animates FAPs 19, 20, 31-36 or 39-42, which the lips do not write (they move the
-    // corners too, so the corners alone tell of no expression).
+    // Animates the cheeks (FAPs 39-42), which only the expression writes: the lips move the
+    // corners too, and the blinks and brow raises the lids and brows.
     bool low_level = false;
     double corner_lift = 0; // mean of FAPs 12, 13, 59, 60 (MNS): the lip corners raised
     double lid_raise = 0;   // minus the mean of FAPs 19, 20 (IRISD): positive widens the eyes
