@@ -217,6 +217,12 @@ int run_calibrate_command(const std::vector<std::string>& args) {
                                       "-o and --dump-track to name files");
         return kExitTrouble;
     }
+    if (!out_path.empty() && out_path == dump_path) {
+        print_usage_error(cl.command, fmt::format("-o and --dump-track both name '{}': expected "
+                                                  "two outputs",
+                                                  out_path));
+        return kExitTrouble;
+    }
     if (uo.pw_path.empty()) {
         print_usage_error(cl.command, "expected --pw ANNOTATION");
         return kExitTrouble;

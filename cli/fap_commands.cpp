@@ -380,7 +380,9 @@ void refuse_unplayable(const fap::Header& h, const std::vector<Diagnostic>& head
              "disagree on the values of a version 2.0 stream (VREng divides each by "
              "20, Xface, Greta, Greta Java and visage show them as written), and a "
              "version 2.1 stream shows one reading on every player");
-    if (h.frame_count > fap::kVrengMaxFrameCount && target.player == Player::vreng)
+    // An open count ("until the stream ends") is checked on the frames present, once read.
+    if (h.frame_count > fap::kVrengMaxFrameCount && h.frame_count != fap::kMaxFrameCount &&
+        target.player == Player::vreng)
         fail(Deviation::frame_count_past_16_bits, "frame-count-over-65535",
              fmt::format("expected at most {} frames for VREng, found {}: it stores "
                          "the frame count in 16 bits and would play {}",
@@ -501,6 +503,13 @@ int run_convert_command(const std::vector<std::string>& args) {
                                                out_path == "-" ? "standard output" : out_path));
             convert_frames(frames.stream());
             frames.flush();
+            if (frames_out > fap::kVrengMaxFrameCount && target->player == Player::vreng)
+                throw error_at({input.display_name(), 0, 0}, "", 1, "frame-count-over-65535",
+                               fmt::format("expected at most {} frames for VREng, found {} up "
+                                           "to the stream's end: it stores the frame count in "
+                                           "16 bits and would play {}",
+                                           fap::kVrengMaxFrameCount, frames_out,
+                                           frames_out % (fap::kVrengMaxFrameCount + 1)));
             fap::Header written = header;
             const std::size_t announced = fap::header_line(written).size();
             written.frame_count = frames_out;

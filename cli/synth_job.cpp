@@ -57,8 +57,9 @@ void write_synthesis(UtteranceStream& input, const ModelSettings& settings,
         d.where.file = out_path == "-" ? "<stdout>" : out_path;
         d.code = "high-level-past-frame-8000";
         d.message = fmt::format(
-            "FAP 1 masked off in the {} frames after the first {}: Greta holds FAPs 1 and 2 for "
-            "{} frames only and crashes past them (--lips fap moves the lips throughout)",
+            "FAPs 1 and 2 masked off in the {} frames after the first {}: Greta holds them for "
+            "{} frames only and crashes past them (--lips fap and --expression fap move the "
+            "face throughout)",
             report.high_level_past_limit, fap::kGretaHighLevelFrames, fap::kGretaHighLevelFrames);
         warnings(d);
     };

@@ -439,7 +439,7 @@ elseif(CASE STREQUAL "synth-targets")
   file(WRITE ${WORK}/long.pw "${text}")
   fapgen(synth --pw ${WORK}/long.pw --fps 1000 --lips viseme --target greta -o ${WORK}/g.fap)
   expect_status(0 "synth for Greta")
-  expect_match(err "warning: FAP 1 masked off in the [0-9]+ frames after the first 8000: Greta"
+  expect_match(err "warning: FAPs 1 and 2 masked off in the [0-9]+ frames after the first 8000: Greta"
                "the visemes past Greta's arrays said")
   fapgen(validate --strict --target greta ${WORK}/g.fap)
   expect_status(0 "synth --target greta plays on Greta")

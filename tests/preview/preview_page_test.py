@@ -12,6 +12,9 @@
   --case face     a hand-written stream: head yaw and roll, eyelids and brows as drawn
   --case viseme   a FAP 1 stream (--lips viseme): the mouth drawn from the lip layer's viseme
                   shapes (read from `fapgen model`) closes on the bilabials, opens on the vowels
+  --case living   the example with --living: every frame where the stream closes both eyes is
+                  drawn with the lids meeting, lids at rest open, the brows as FAPs 33 and 34
+                  raise them
   --case expression  the example with gaze, idle head and expression (--gaze saccades --idle sway
                      --expression fap): at the frames of the largest gaze, head yaw and roll, smile,
                      cheek lift, eye widening and brow lift, the pupils, head, lip corners, cheeks,
