@@ -82,8 +82,9 @@ int run_batch_command(const std::vector<std::string>& args) {
         "batch", "fapgen batch MANIFEST [-j N] [--shard K/N] [--quiet]",
         "Synthesises the utterances a manifest lists, one a line: ANNOTATION TIMING OUTPUT "
         "[KEY=VALUE ...], where '-' as TIMING means nominal durations and the keys are synth's "
-        "options (seed, lang, model, fps, head, lips, timing-format, tier, name, strict, "
-        "verbose); relative paths are relative to the manifest's folder (docs/batch.md). Each "
+        "options (seed, lang, model, fps, timing-format, tier, name, strict, verbose, living, "
+        "and one per layer: head, lips, blink, brows, gaze, idle, expression); relative paths are "
+        "relative to the manifest's folder (docs/batch.md). Each "
         "line gives the bytes `fapgen synth` gives with the same options. The whole manifest is "
         "checked first: an error in it is reported at MANIFEST:LINE:COL and nothing is run (exit "
         "2). Each job's warnings and error are printed when it ends, after the manifest line "
