@@ -13,8 +13,8 @@
 namespace fapgen::synth {
 
 enum class VideoMethod {
-    box,      // the detector's box upper edge, frame by frame (the paper's literal method)
-    refined,  // the box refined by template matching on the upper part of the first face
+    box,     // the detector's box upper edge, frame by frame (the paper's literal method)
+    refined, // the box refined by template matching on the upper part of the first face
 };
 
 struct VideoOptions {
